@@ -1,0 +1,119 @@
+//! The one error type of busdyn. Every variant names the offending value, where it came from and
+//! what is allowed, so the CLI can print it as-is and Python can raise it as `BusdynError`.
+
+use thiserror::Error;
+
+/// Result alias used throughout the core.
+pub type Result<T> = std::result::Result<T, BusdynError>;
+
+/// Everything that can go wrong in busdyn, as a user-facing message.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum BusdynError {
+    /// A numeric or named argument outside its allowed range or set.
+    #[error("invalid {name} = {value}: {allowed}")]
+    InvalidValue {
+        /// What the value is (e.g. `speed_kmh`, `parameter c_fa`).
+        name: String,
+        /// The value as given.
+        value: String,
+        /// What would have been accepted.
+        allowed: String,
+    },
+    /// A problem at a place in an input file (`line` is 1-based; 0 means the file as a whole).
+    #[error("{}", fmt_file(file, *line, message))]
+    File {
+        /// Path of the file as given by the user.
+        file: String,
+        /// 1-based line number, or 0 when the problem is not tied to one line.
+        line: usize,
+        /// What is wrong and what is allowed.
+        message: String,
+    },
+    /// A file could not be opened, read or written.
+    #[error("cannot {action} {file}: {message}")]
+    Io {
+        /// `read` or `write`.
+        action: String,
+        /// Path of the file.
+        file: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// The road profile does not cover the distance the wheels travel.
+    #[error(
+        "road profile too short: the wheels need {needed_from_m:.3} m to {needed_to_m:.3} m \
+         (speed {speed_m_s:.3} m/s for {duration_s} s, wheelbase {wheelbase_m} m) but the profile \
+         covers {profile_from_m:.3} m to {profile_to_m:.3} m; supply a profile at least \
+         {needed_length_m:.3} m long or shorten the run"
+    )]
+    RoadTooShort {
+        /// First distance a wheel needs (rear wheel at t = 0), m.
+        needed_from_m: f64,
+        /// Last distance a wheel needs (front wheel at t = T), m.
+        needed_to_m: f64,
+        /// Length the profile must have, m.
+        needed_length_m: f64,
+        /// First distance in the profile, m.
+        profile_from_m: f64,
+        /// Last distance in the profile, m.
+        profile_to_m: f64,
+        /// Vehicle speed, m/s.
+        speed_m_s: f64,
+        /// Run duration, s.
+        duration_s: f64,
+        /// Wheelbase l = a + b, m.
+        wheelbase_m: f64,
+    },
+    /// A signal is too short, too coarsely sampled or otherwise unfit for a metric.
+    #[error("{what}: {message}")]
+    Signal {
+        /// Which computation refused the signal (e.g. `Wk weighting`, `Welch PSD`).
+        what: String,
+        /// Why, with the value and what is allowed.
+        message: String,
+    },
+    /// A numerical method failed (e.g. a step size underflow in dopri5).
+    #[error("numerical failure in {what}: {message}")]
+    Numerical {
+        /// The method.
+        what: String,
+        /// What happened.
+        message: String,
+    },
+}
+
+fn fmt_file(file: &str, line: usize, message: &str) -> String {
+    if line == 0 {
+        format!("{file}: {message}")
+    } else {
+        format!("{file}:{line}: {message}")
+    }
+}
+
+impl BusdynError {
+    /// Shorthand for [`BusdynError::InvalidValue`].
+    pub fn invalid(name: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
+        Self::InvalidValue {
+            name: name.into(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
+
+    /// Shorthand for [`BusdynError::File`].
+    pub fn file(file: impl Into<String>, line: usize, message: impl Into<String>) -> Self {
+        Self::File {
+            file: file.into(),
+            line,
+            message: message.into(),
+        }
+    }
+
+    /// Shorthand for [`BusdynError::Signal`].
+    pub fn signal(what: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::Signal {
+            what: what.into(),
+            message: message.into(),
+        }
+    }
+}

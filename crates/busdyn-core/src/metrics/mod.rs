@@ -1,0 +1,1 @@
+//! Metrics (placeholder module tree; filled in by the metrics work).
