@@ -1,1 +1,44 @@
-fn main() {}
+//! `busdyn`: the command-line face of busdyn-core. It parses arguments, calls the core and
+//! prints or writes what the core returns; every number comes from busdyn-core.
+
+mod output;
+mod road_args;
+mod simulate_cmd;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Bus suspension vs ride comfort (ISO 2631-1), dynamic road loads and road damage.
+#[derive(Parser)]
+#[command(name = "busdyn", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate one run (defaults: the paper's nominal run, IK-301 on the default road).
+    Simulate(simulate_cmd::SimulateArgs),
+    /// Print the effective vehicle parameters as TOML (IK-301 unless --params is given).
+    Params(simulate_cmd::ParamsArgs),
+    /// Build a road profile (default road, ISO 8608, bump, band-pass) and write it as CSV.
+    Road(road_args::RoadCmdArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Simulate(a) => simulate_cmd::run(&a),
+        Command::Params(a) => simulate_cmd::params(&a),
+        Command::Road(a) => road_args::run(&a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,166 @@
+//! Road options shared by every subcommand that drives the bus, and `busdyn road`.
+
+use std::path::PathBuf;
+
+use busdyn_core::road::{self, Bump, Iso8608, MovingAverageBandPass, Profile, RoadClass};
+use busdyn_core::{BusdynError, Result};
+use clap::Args;
+
+use crate::output::write_atomically;
+
+/// Where the road comes from: a CSV file, an ISO 8608 synthetic road, or the default road;
+/// optionally with a bump added and a band-pass applied.
+#[derive(Args, Debug, Clone, Default)]
+pub struct RoadArgs {
+    /// Road profile CSV (`distance_m,elevation_m[,elevation_right_m]`); default: the embedded
+    /// default road.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["class", "gd_n0"])]
+    pub road: Option<PathBuf>,
+    /// Synthetic ISO 8608 road of class A–H (geometric-mean Gd(n0)).
+    #[arg(long, value_name = "A-H")]
+    pub class: Option<String>,
+    /// Synthetic ISO 8608 road with this Gd(n0), m^3 (instead of --class).
+    #[arg(long, value_name = "M3", conflicts_with = "class")]
+    pub gd_n0: Option<f64>,
+    /// Waviness w of the synthetic road.
+    #[arg(long, default_value_t = 2.0)]
+    pub waviness: f64,
+    /// Seed of the synthetic road.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Length of the synthetic road, m.
+    #[arg(long, default_value_t = 250.0)]
+    pub length: f64,
+    /// Point spacing of the synthetic road, m.
+    #[arg(long, default_value_t = 0.05)]
+    pub spacing: f64,
+    /// Add a cosine bump of this height, m (negative: a pothole).
+    #[arg(long, value_name = "M")]
+    pub bump_height: Option<f64>,
+    /// Bump base length, m.
+    #[arg(long, value_name = "M", default_value_t = 8.0)]
+    pub bump_length: f64,
+    /// Bump centre along the profile, m.
+    #[arg(long, value_name = "M", default_value_t = 80.0)]
+    pub bump_at: f64,
+    /// Moving-average band-pass SHORT,LONG wavelengths in m (the paper: 0.74,44.44).
+    #[arg(long, value_name = "SHORT,LONG")]
+    pub bandpass: Option<String>,
+}
+
+impl RoadArgs {
+    /// True when no option changes the default road.
+    pub fn is_default(&self) -> bool {
+        self.road.is_none()
+            && self.class.is_none()
+            && self.gd_n0.is_none()
+            && self.bump_height.is_none()
+            && self.bandpass.is_none()
+    }
+
+    /// Build the profile these options describe.
+    pub fn build(&self) -> Result<Profile> {
+        let mut p = if let Some(path) = &self.road {
+            let text = std::fs::read_to_string(path).map_err(|e| BusdynError::Io {
+                action: "read".into(),
+                file: path.display().to_string(),
+                message: e.to_string(),
+            })?;
+            road::profile_from_csv_str(&text, &path.display().to_string())?
+        } else if self.class.is_some() || self.gd_n0.is_some() {
+            let gd = match (&self.class, self.gd_n0) {
+                (Some(c), _) => c.parse::<RoadClass>()?.gd_n0(),
+                (None, Some(g)) => g,
+                (None, None) => unreachable!("checked above"),
+            };
+            let mut iso = Iso8608::class(RoadClass::A, self.length, self.spacing, self.seed);
+            iso.gd_n0 = gd;
+            iso.waviness = self.waviness;
+            iso.n_max = iso.n_max.min(0.5 / self.spacing);
+            iso.generate()?
+        } else {
+            road::default_road().clone()
+        };
+        if let Some(h) = self.bump_height {
+            p = Bump {
+                height_m: h,
+                length_m: self.bump_length,
+                center_m: self.bump_at,
+            }
+            .apply(&p)?;
+        }
+        if let Some(spec) = &self.bandpass {
+            p = parse_bandpass(spec)?.apply(&p)?;
+        }
+        Ok(p)
+    }
+
+    /// A one-line description for summaries; says when the synthetic default road is used.
+    pub fn describe(&self, p: &Profile) -> String {
+        if self.is_default() {
+            road::DEFAULT_ROAD_LABEL.to_string()
+        } else {
+            format!(
+                "{} ({} points, {:.2} m)",
+                p.source,
+                p.distance_m.len(),
+                p.length()
+            )
+        }
+    }
+}
+
+fn parse_bandpass(spec: &str) -> Result<MovingAverageBandPass> {
+    let parts: Vec<&str> = spec.split(',').map(str::trim).collect();
+    let bad = || {
+        BusdynError::invalid(
+            "--bandpass",
+            spec,
+            "two wavelengths in m, SHORT,LONG, e.g. 0.74,44.44",
+        )
+    };
+    if parts.len() != 2 {
+        return Err(bad());
+    }
+    let short: f64 = parts[0].parse().map_err(|_| bad())?;
+    let long: f64 = parts[1].parse().map_err(|_| bad())?;
+    Ok(MovingAverageBandPass {
+        short_m: short,
+        long_m: long,
+    })
+}
+
+/// `busdyn road`: build a road and write it as CSV.
+#[derive(Args, Debug)]
+pub struct RoadCmdArgs {
+    #[command(flatten)]
+    pub road: RoadArgs,
+    /// Regenerate the default road from its specification (what data/default_road.csv holds).
+    #[arg(long, conflicts_with_all = ["road", "class", "gd_n0"])]
+    pub regenerate_default: bool,
+    /// Output CSV file; default: standard output.
+    #[arg(long, short, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+/// Run `busdyn road`.
+pub fn run(a: &RoadCmdArgs) -> Result<()> {
+    let (p, comment) = if a.regenerate_default {
+        (
+            road::generate_default_road()?,
+            road::DEFAULT_ROAD_LABEL.to_string(),
+        )
+    } else {
+        let p = a.road.build()?;
+        let c = a.road.describe(&p);
+        (p, c)
+    };
+    let text = road::profile_to_csv_string(&p, &format!("busdyn road: {comment}"));
+    match &a.out {
+        Some(path) => write_atomically(path, text.as_bytes()),
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
+}

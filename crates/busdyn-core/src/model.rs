@@ -1,0 +1,233 @@
+//! The 6-DoF in-plane bus model (DESIGN.md §2): M, C, K assembled from a list of spring–damper
+//! links, the 12-state state-space form, static axle loads, modal figures and output maps.
+//!
+//! Coordinates from static equilibrium: `q = [z_d, z_s, z, θ, z_fa, z_ra]` (driver, seat, body
+//! CG, body pitch — positive when the front rises —, front axle, rear axle), state `x = [q, q̇]`,
+//! inputs `u = [ζ1, ζ2]` (road under the front and rear wheels) and their rates `u̇`.
+//! Equations: `M q̈ + C q̇ + K q = F_k u + F_c u̇`, which are the paper's eqs. (1)–(6) with its two
+//! misprints corrected (in (2) `−b_c ż` is `−b_c ż_d`; in (3) `−c_s z_ra` is `−c_ra z_ra`).
+
+use nalgebra::{Complex, SMatrix, SVector};
+
+use crate::error::{BusdynError, Result};
+use crate::params::{BusParams, G};
+
+/// Number of degrees of freedom.
+pub const NQ: usize = 6;
+/// Number of states (displacements and velocities).
+pub const NX: usize = 12;
+/// Number of road inputs (front and rear wheel).
+pub const NU: usize = 2;
+
+/// 6×6 matrix over the coordinates q.
+pub type Mat6 = SMatrix<f64, NQ, NQ>;
+/// Vector over the coordinates q.
+pub type Vec6 = SVector<f64, NQ>;
+/// 12×12 state matrix.
+pub type Mat12 = SMatrix<f64, NX, NX>;
+/// State vector x = [q, q̇].
+pub type State = SVector<f64, NX>;
+/// 12×2 input matrix.
+pub type Mat12x2 = SMatrix<f64, NX, NU>;
+/// Road inputs [ζ1, ζ2], m (or their rates, m/s).
+pub type Input = SVector<f64, NU>;
+
+/// Index of each coordinate in q.
+pub mod dof {
+    /// Driver vertical displacement z_d, m.
+    pub const DRIVER: usize = 0;
+    /// Seat vertical displacement z_s, m.
+    pub const SEAT: usize = 1;
+    /// Body CG vertical displacement z, m.
+    pub const BODY: usize = 2;
+    /// Body pitch θ, rad (front up positive).
+    pub const PITCH: usize = 3;
+    /// Front axle vertical displacement z_fa, m.
+    pub const FRONT_AXLE: usize = 4;
+    /// Rear axle vertical displacement z_ra, m.
+    pub const REAR_AXLE: usize = 5;
+    /// Short names used in output headers.
+    pub const NAMES: [&str; 6] = ["driver", "seat", "body", "pitch", "front_axle", "rear_axle"];
+}
+
+/// One spring–damper element between two points of the model (or a point and the road).
+#[derive(Debug, Clone)]
+pub struct Link {
+    /// Name used in outputs (`front_suspension`).
+    pub name: &'static str,
+    /// Stiffness, N/m.
+    pub stiffness: f64,
+    /// Viscous damping, N s/m.
+    pub damping: f64,
+    /// Relative displacement of the link as a row over q (extension positive for body links;
+    /// for tyre links `e·q` is the axle displacement and the deflection is `ζ − e·q`).
+    pub e: Vec6,
+    /// Road input index for a link to the ground (tyres), `None` for internal links.
+    pub ground: Option<usize>,
+}
+
+/// The links of the in-plane bus, DESIGN.md §2 table.
+pub fn links(p: &BusParams) -> Vec<Link> {
+    let row = |v: [f64; 6]| Vec6::from_row_slice(&v);
+    vec![
+        Link { name: "cushion", stiffness: p.c_c, damping: p.b_c, e: row([1.0, -1.0, 0.0, 0.0, 0.0, 0.0]), ground: None },
+        Link { name: "seat_suspension", stiffness: p.c_s, damping: p.b_s, e: row([0.0, 1.0, -1.0, -p.d, 0.0, 0.0]), ground: None },
+        Link { name: "front_suspension", stiffness: p.c_fa, damping: p.b_fa, e: row([0.0, 0.0, 1.0, p.a, -1.0, 0.0]), ground: None },
+        Link { name: "rear_suspension", stiffness: p.c_ra, damping: p.b_ra, e: row([0.0, 0.0, 1.0, -p.b, 0.0, -1.0]), ground: None },
+        Link { name: "front_tyre", stiffness: p.c_ft, damping: p.b_ft, e: row([0.0, 0.0, 0.0, 0.0, 1.0, 0.0]), ground: Some(0) },
+        Link { name: "rear_tyre", stiffness: p.c_rt, damping: p.b_rt, e: row([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), ground: Some(1) },
+    ]
+}
+
+/// The assembled linear model of one parameter set.
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// The parameters it was built from.
+    pub params: BusParams,
+    /// Mass matrix diag(m_d, m_s, m, J_y, m_fa, m_ra).
+    pub mass: Mat6,
+    /// Damping matrix C = Σ b e eᵀ, N s/m.
+    pub damping: Mat6,
+    /// Stiffness matrix K = Σ c e eᵀ, N/m.
+    pub stiffness: Mat6,
+    /// Generalised force per unit road elevation, F_k (N/m), columns [ζ1, ζ2].
+    pub input_stiffness: SMatrix<f64, NQ, NU>,
+    /// Generalised force per unit road rate, F_c (N s/m), columns [ζ̇1, ζ̇2].
+    pub input_damping: SMatrix<f64, NQ, NU>,
+    /// State matrix A of ẋ = A x + B0 u + B1 u̇, 1/s.
+    pub a: Mat12,
+    /// Input matrix for road elevation, B0.
+    pub b0: Mat12x2,
+    /// Input matrix for road rate, B1.
+    pub b1: Mat12x2,
+    /// Inverse mass matrix (diagonal).
+    pub mass_inv: Mat6,
+    /// Static tyre loads [front, rear], N.
+    pub static_loads: [f64; 2],
+}
+
+impl Model {
+    /// Validate the parameters and assemble M, C, K and the state-space matrices.
+    pub fn new(params: &BusParams) -> Result<Self> {
+        params.validate()?;
+        let p = *params;
+        let mass = Mat6::from_diagonal(&Vec6::from_row_slice(&[p.m_d, p.m_s, p.m, p.j_y, p.m_fa, p.m_ra]));
+        let mut damping = Mat6::zeros();
+        let mut stiffness = Mat6::zeros();
+        let mut input_stiffness = SMatrix::<f64, NQ, NU>::zeros();
+        let mut input_damping = SMatrix::<f64, NQ, NU>::zeros();
+        for l in links(&p) {
+            let eet = l.e * l.e.transpose();
+            stiffness += eet * l.stiffness;
+            damping += eet * l.damping;
+            if let Some(j) = l.ground {
+                // Tyre force c(ζ − e·q) + b(ζ̇ − e·q̇) acts along e.
+                input_stiffness.set_column(j, &(l.e * l.stiffness));
+                input_damping.set_column(j, &(l.e * l.damping));
+            }
+        }
+        let mass_inv = Mat6::from_diagonal(&mass.diagonal().map(|m| 1.0 / m));
+        let mut a = Mat12::zeros();
+        a.fixed_view_mut::<NQ, NQ>(0, NQ).copy_from(&Mat6::identity());
+        a.fixed_view_mut::<NQ, NQ>(NQ, 0).copy_from(&(-mass_inv * stiffness));
+        a.fixed_view_mut::<NQ, NQ>(NQ, NQ).copy_from(&(-mass_inv * damping));
+        let mut b0 = Mat12x2::zeros();
+        b0.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(mass_inv * input_stiffness));
+        let mut b1 = Mat12x2::zeros();
+        b1.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(mass_inv * input_damping));
+        Ok(Self {
+            params: p,
+            mass,
+            damping,
+            stiffness,
+            input_stiffness,
+            input_damping,
+            a,
+            b0,
+            b1,
+            mass_inv,
+            static_loads: static_loads(&p),
+        })
+    }
+
+    /// Right-hand side ẋ = A x + B0 u + B1 u̇.
+    #[inline]
+    pub fn rhs(&self, x: &State, u: &Input, u_dot: &Input) -> State {
+        self.a * x + self.b0 * u + self.b1 * u_dot
+    }
+
+    /// Accelerations q̈ = M⁻¹(F_k u + F_c u̇ − K q − C q̇), in q order.
+    #[inline]
+    pub fn accelerations(&self, x: &State, u: &Input, u_dot: &Input) -> Vec6 {
+        let q = x.fixed_rows::<NQ>(0);
+        let v = x.fixed_rows::<NQ>(NQ);
+        self.mass_inv * (self.input_stiffness * u + self.input_damping * u_dot - self.stiffness * q - self.damping * v)
+    }
+
+    /// Total tyre loads [front, rear], N: `Z = Z_st + c_t (ζ − z_axle) + b_t (ζ̇ − ż_axle)`.
+    #[inline]
+    pub fn tyre_loads(&self, x: &State, u: &Input, u_dot: &Input) -> [f64; 2] {
+        let p = &self.params;
+        let zf = x[dof::FRONT_AXLE];
+        let zr = x[dof::REAR_AXLE];
+        let vf = x[NQ + dof::FRONT_AXLE];
+        let vr = x[NQ + dof::REAR_AXLE];
+        [
+            self.static_loads[0] + p.c_ft * (u[0] - zf) + p.b_ft * (u_dot[0] - vf),
+            self.static_loads[1] + p.c_rt * (u[1] - zr) + p.b_rt * (u_dot[1] - vr),
+        ]
+    }
+
+    /// Driver vertical acceleration z̈_d, m/s² (depends on the state only).
+    #[inline]
+    pub fn driver_acceleration(&self, x: &State) -> f64 {
+        let p = &self.params;
+        let rel = x[dof::DRIVER] - x[dof::SEAT];
+        let rel_v = x[NQ + dof::DRIVER] - x[NQ + dof::SEAT];
+        -(p.c_c * rel + p.b_c * rel_v) / p.m_d
+    }
+
+    /// Static equilibrium for a constant road lift `u`: the q with K q = F_k u (velocities 0).
+    pub fn static_deflection(&self, u: &Input) -> Result<Vec6> {
+        let rhs = self.input_stiffness * u;
+        self.stiffness
+            .cholesky()
+            .map(|ch| ch.solve(&rhs))
+            .ok_or_else(|| BusdynError::Numerical {
+                what: "static equilibrium".into(),
+                message: "the stiffness matrix is not positive definite".into(),
+            })
+    }
+
+    /// Undamped natural frequencies from `K φ = ω² M φ`, ascending, Hz.
+    pub fn natural_frequencies_hz(&self) -> [f64; NQ] {
+        // M is diagonal, so M^{-1/2} K M^{-1/2} is symmetric with the same eigenvalues ω².
+        let s = Mat6::from_diagonal(&self.mass.diagonal().map(|m| 1.0 / m.sqrt()));
+        let sym = s * self.stiffness * s;
+        let mut w2: Vec<f64> = sym.symmetric_eigenvalues().iter().copied().collect();
+        w2.sort_by(f64::total_cmp);
+        let mut f = [0.0; NQ];
+        for (fi, w) in f.iter_mut().zip(w2) {
+            *fi = w.max(0.0).sqrt() / (2.0 * std::f64::consts::PI);
+        }
+        f
+    }
+
+    /// Eigenvalues of the 12×12 state matrix A, 1/s, sorted by real part then imaginary part.
+    pub fn eigenvalues(&self) -> Vec<Complex<f64>> {
+        let mut ev: Vec<Complex<f64>> = self.a.complex_eigenvalues().iter().copied().collect();
+        ev.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+        ev
+    }
+}
+
+/// Static tyre loads [front, rear], N (DESIGN.md §2): body weight at the CG, driver and seat at
+/// distance d ahead of it, each axle's own weight on its axle.
+pub fn static_loads(p: &BusParams) -> [f64; 2] {
+    let l = p.wheelbase();
+    let ds = (p.m_d + p.m_s) * G;
+    [
+        (p.m * G * p.b + ds * (p.b + p.d)) / l + p.m_fa * G,
+        (p.m * G * p.a + ds * (p.a - p.d)) / l + p.m_ra * G,
+    ]
+}

@@ -1,0 +1,184 @@
+//! ISO 8608 synthetic road profiles (reference/road.md §1): displacement PSD
+//! `Gd(n) = Gd(n0)·(n/n0)^(−w)`, n0 = 0.1 cycles/m, realised as a sum of cosines on the FFT grid
+//! with deterministic amplitudes `A_k = sqrt(2·Gd(n_k)·Δn)` and seeded uniform random phases.
+//!
+//! Random phases with exact amplitudes give a nearly Gaussian profile whose periodogram equals
+//! the target at every bin (no sampling scatter), which is what a reproducible test road needs.
+
+use std::f64::consts::PI;
+use std::str::FromStr;
+
+use rand_chacha::ChaCha8Rng;
+use rand_core::{Rng, SeedableRng};
+use realfft::RealFftPlanner;
+use realfft::num_complex::Complex;
+
+use super::Profile;
+use crate::error::{BusdynError, Result};
+
+/// Reference spatial frequency n0, cycles/m.
+pub const N0: f64 = 0.1;
+
+/// ISO 8608 road classes A (very good) to H (very poor).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum RoadClass {
+    /// Gd(n0) = 16·10⁻⁶ m³ (geometric mean of the class).
+    A,
+    /// 64·10⁻⁶ m³.
+    B,
+    /// 256·10⁻⁶ m³.
+    C,
+    /// 1024·10⁻⁶ m³.
+    D,
+    /// 4096·10⁻⁶ m³.
+    E,
+    /// 16384·10⁻⁶ m³.
+    F,
+    /// 65536·10⁻⁶ m³.
+    G,
+    /// 262144·10⁻⁶ m³.
+    H,
+}
+
+impl RoadClass {
+    /// Every class, best first.
+    pub const ALL: [RoadClass; 8] = [Self::A, Self::B, Self::C, Self::D, Self::E, Self::F, Self::G, Self::H];
+
+    /// Geometric-mean Gd(n0) of the class, m³ (ISO 8608 Table; road.md §1.2).
+    pub fn gd_n0(self) -> f64 {
+        16e-6 * 4f64.powi(self as i32)
+    }
+
+    /// The class whose limits contain `gd_n0` (m³); the upper limits are 32, 128, …, 131072·10⁻⁶.
+    pub fn classify(gd_n0: f64) -> Self {
+        Self::ALL
+            .into_iter()
+            .find(|c| gd_n0 < 2.0 * c.gd_n0())
+            .unwrap_or(Self::H)
+    }
+}
+
+impl FromStr for RoadClass {
+    type Err = BusdynError;
+    fn from_str(s: &str) -> Result<Self> {
+        let i = match s.trim().to_ascii_uppercase().as_str() {
+            "A" => 0,
+            "B" => 1,
+            "C" => 2,
+            "D" => 3,
+            "E" => 4,
+            "F" => 5,
+            "G" => 6,
+            "H" => 7,
+            _ => return Err(BusdynError::invalid("ISO 8608 road class", s, "one of A, B, C, D, E, F, G, H")),
+        };
+        Ok(Self::ALL[i])
+    }
+}
+
+impl std::fmt::Display for RoadClass {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{self:?}")
+    }
+}
+
+/// Settings of an ISO 8608 synthetic profile.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Iso8608 {
+    /// Gd(n0), m³ (a class's geometric mean or any value).
+    pub gd_n0: f64,
+    /// Waviness w (2 for the class table).
+    pub waviness: f64,
+    /// Lowest spatial frequency generated, cycles/m.
+    pub n_min: f64,
+    /// Highest spatial frequency generated, cycles/m (at most the Nyquist 1/(2·spacing)).
+    pub n_max: f64,
+    /// Profile length, m.
+    pub length_m: f64,
+    /// Point spacing, m.
+    pub spacing_m: f64,
+    /// Seed of the phase generator (ChaCha8, the same numbers on every platform).
+    pub seed: u64,
+}
+
+impl Iso8608 {
+    /// A class-table road: w = 2 and the class-table band 0.011–2.83 cycles/m (road.md §1.3).
+    pub fn class(class: RoadClass, length_m: f64, spacing_m: f64, seed: u64) -> Self {
+        Self { gd_n0: class.gd_n0(), waviness: 2.0, n_min: 0.011, n_max: 2.83, length_m, spacing_m, seed }
+    }
+
+    /// Target one-sided displacement PSD at `n` cycles/m, m³.
+    pub fn psd(&self, n: f64) -> f64 {
+        self.gd_n0 * (n / N0).powf(-self.waviness)
+    }
+
+    /// Number of points: `length/spacing` rounded, plus one.
+    pub fn n_points(&self) -> usize {
+        (self.length_m / self.spacing_m).round() as usize + 1
+    }
+
+    /// Check every setting and say what is allowed.
+    pub fn validate(&self) -> Result<()> {
+        let pos = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(BusdynError::invalid(name, v, "a positive finite number")) }
+        };
+        pos("ISO 8608 Gd(n0) (m^3)", self.gd_n0)?;
+        pos("ISO 8608 length (m)", self.length_m)?;
+        pos("ISO 8608 spacing (m)", self.spacing_m)?;
+        pos("ISO 8608 n_min (cycles/m)", self.n_min)?;
+        if !(self.waviness.is_finite() && (0.0..=5.0).contains(&self.waviness)) {
+            return Err(BusdynError::invalid("ISO 8608 waviness w", self.waviness, "a number in 0..5 (measured roads: about 1.8–2.2)"));
+        }
+        let nyq = 0.5 / self.spacing_m;
+        if !(self.n_max.is_finite() && self.n_max > self.n_min && self.n_max <= nyq * (1.0 + 1e-12)) {
+            return Err(BusdynError::invalid(
+                "ISO 8608 n_max (cycles/m)",
+                self.n_max,
+                format!("above n_min = {} and at most the Nyquist frequency 1/(2·spacing) = {nyq}", self.n_min),
+            ));
+        }
+        if self.n_points() < 4 {
+            return Err(BusdynError::invalid("ISO 8608 length (m)", self.length_m, "at least three spacings"));
+        }
+        if self.n_points() > 100_000_000 {
+            return Err(BusdynError::invalid("ISO 8608 length/spacing", self.n_points(), "at most 10^8 points"));
+        }
+        Ok(())
+    }
+
+    /// Generate the profile (distance from 0 m). The realisation is periodic with period
+    /// `N·spacing` (N = points rounded up to even), and its periodogram is `Gd(n_k)` at each bin
+    /// `n_k = k/(N·spacing)` inside `[n_min, n_max]`; wavelengths longer than the period are absent.
+    pub fn generate(&self) -> Result<Profile> {
+        self.validate()?;
+        let npts = self.n_points();
+        // One extra point makes the FFT period N·dx; the profile keeps the first `npts` points.
+        let n = npts.next_multiple_of(2);
+        let dx = self.spacing_m;
+        let dn = 1.0 / (n as f64 * dx);
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        let mut spec = vec![Complex::new(0.0, 0.0); n / 2 + 1];
+        for (k, c) in spec.iter_mut().enumerate().take(n / 2).skip(1) {
+            // Draw a phase for every bin, in band or not, so the band does not change the phases.
+            let phi = 2.0 * PI * uniform(&mut rng);
+            let nk = k as f64 * dn;
+            if nk >= self.n_min && nk <= self.n_max {
+                // Unnormalised inverse real FFT: x_j = Σ 2 Re(X_k e^{i2πkj/N}), so X_k = A_k/2.
+                let amp = (2.0 * self.psd(nk) * dn).sqrt();
+                *c = Complex::from_polar(0.5 * amp, phi);
+            }
+        }
+        let mut planner = RealFftPlanner::<f64>::new();
+        let c2r = planner.plan_fft_inverse(n);
+        let mut out = c2r.make_output_vec();
+        c2r.process(&mut spec, &mut out).map_err(|e| BusdynError::Numerical { what: "ISO 8608 inverse FFT".into(), message: e.to_string() })?;
+        out.truncate(npts);
+        let x = (0..npts).map(|i| i as f64 * dx).collect();
+        Profile::new(x, out, format!("ISO 8608 Gd(n0)={:.3e} m^3 w={} seed={}", self.gd_n0, self.waviness, self.seed))
+    }
+}
+
+/// Uniform [0, 1) from the top 53 bits.
+fn uniform(rng: &mut ChaCha8Rng) -> f64 {
+    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}

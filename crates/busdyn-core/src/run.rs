@@ -1,0 +1,293 @@
+//! One simulation run (DESIGN.md §1 "Run"): speed, duration, output step, solver and initial
+//! state; [`simulate`] returns every time history the CLI writes and Python exposes.
+
+use std::str::FromStr;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{BusdynError, Result};
+use crate::excitation::{SampledInput, WheelPath};
+use crate::model::{Input, Model, NQ, State, dof};
+use crate::params::{BusParams, G};
+use crate::road::Profile;
+use crate::solver::{SolverConfig, SolverStats};
+
+/// Initial state of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InitialState {
+    /// All displacements and velocities zero (static equilibrium on a level road), as in the paper.
+    #[default]
+    Zero,
+    /// Static equilibrium on the road elevations under the wheels at t = 0, at rest.
+    Equilibrium,
+}
+
+impl FromStr for InitialState {
+    type Err = BusdynError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "zero" => Ok(Self::Zero),
+            "equilibrium" => Ok(Self::Equilibrium),
+            _ => Err(BusdynError::invalid("initial state", s, "zero or equilibrium")),
+        }
+    }
+}
+
+/// Settings of one run; `Default` is the paper's nominal run (80 km/h, 7 s, 1 kHz, exact, zero).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RunConfig {
+    /// Forward speed, km/h.
+    pub speed_kmh: f64,
+    /// Duration T, s.
+    pub duration_s: f64,
+    /// Output (and input sampling) step, s.
+    pub dt_s: f64,
+    /// Integrator and its settings.
+    pub solver: SolverConfig,
+    /// Initial state.
+    pub initial: InitialState,
+    /// Front-wheel position along the profile at t = 0, m; `None` puts the rear wheel on the
+    /// profile's first point.
+    pub front_start_m: Option<f64>,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        Self { speed_kmh: 80.0, duration_s: 7.0, dt_s: 1e-3, solver: SolverConfig::default(), initial: InitialState::Zero, front_start_m: None }
+    }
+}
+
+impl RunConfig {
+    /// Speed in m/s.
+    pub fn speed_m_s(&self) -> f64 {
+        self.speed_kmh / 3.6
+    }
+
+    /// Number of output samples, `round(T/dt) + 1`.
+    pub fn n_samples(&self) -> usize {
+        (self.duration_s / self.dt_s).round() as usize + 1
+    }
+
+    /// Check speed, duration and step; T must be a whole number of steps.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.speed_kmh.is_finite() && self.speed_kmh > 0.0 && self.speed_kmh <= 400.0) {
+            return Err(BusdynError::invalid("speed (km/h)", self.speed_kmh, "a speed in (0, 400] km/h"));
+        }
+        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
+            return Err(BusdynError::invalid("duration (s)", self.duration_s, "a positive duration"));
+        }
+        if !(self.dt_s.is_finite() && self.dt_s > 0.0 && self.dt_s <= 0.1) {
+            return Err(BusdynError::invalid("output step dt (s)", self.dt_s, "a step in (0, 0.1] s; 1e-3 (1 kHz) is the default"));
+        }
+        let steps = self.duration_s / self.dt_s;
+        if steps < 1.0 - 1e-9 {
+            return Err(BusdynError::invalid("duration (s)", self.duration_s, format!("at least one step dt = {} s", self.dt_s)));
+        }
+        if (steps - steps.round()).abs() > 1e-6 * steps.max(1.0) {
+            return Err(BusdynError::invalid("duration (s)", self.duration_s, format!("a whole number of steps dt = {} s", self.dt_s)));
+        }
+        if steps > 2e8 {
+            return Err(BusdynError::invalid("duration/dt", steps, "at most 2·10^8 steps"));
+        }
+        self.solver.validate()
+    }
+
+    /// The wheels' path for a vehicle of wheelbase `l`.
+    pub fn wheel_path(&self, wheelbase_m: f64) -> WheelPath {
+        WheelPath { speed_m_s: self.speed_m_s(), wheelbase_m, front_start_m: self.front_start_m }
+    }
+
+    /// Sample the road under both wheels on this run's time grid.
+    pub fn sample_input(&self, road: &Profile, wheelbase_m: f64) -> Result<SampledInput> {
+        self.validate()?;
+        self.wheel_path(wheelbase_m).sample(road, self.dt_s, self.n_samples())
+    }
+
+    /// Initial state for `model` and the inputs at t = 0.
+    pub fn initial_state(&self, model: &Model, u0: &Input) -> Result<State> {
+        Ok(match self.initial {
+            InitialState::Zero => State::zeros(),
+            InitialState::Equilibrium => {
+                let q = model.static_deflection(u0)?;
+                let mut x = State::zeros();
+                x.fixed_rows_mut::<NQ>(0).copy_from(&q);
+                x
+            }
+        })
+    }
+}
+
+/// Every time history of one run, SI units, one value per output sample.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Response {
+    /// Time, s.
+    pub t_s: Vec<f64>,
+    /// Road elevation under the [front, rear] wheel ζ1, ζ2, m.
+    pub road_m: [Vec<f64>; 2],
+    /// Road elevation rate [ζ̇1, ζ̇2], m/s (right-continuous at the samples).
+    pub road_rate_m_s: [Vec<f64>; 2],
+    /// Displacements in q order [z_d, z_s, z, θ, z_fa, z_ra], m (θ in rad).
+    pub displacement: [Vec<f64>; NQ],
+    /// Velocities in q order, m/s (θ̇ in rad/s).
+    pub velocity: [Vec<f64>; NQ],
+    /// Accelerations in q order, m/s² (θ̈ in rad/s²).
+    pub acceleration: [Vec<f64>; NQ],
+    /// Total tyre loads [front, rear] Z = Z_st + Z_dyn, N.
+    pub tyre_load_n: [Vec<f64>; 2],
+    /// Tyre deflections [front, rear] ζ − z_axle (compression positive, from static), m.
+    pub tyre_deflection_m: [Vec<f64>; 2],
+    /// Suspension deflections [front, rear], body point minus axle (extension positive, from
+    /// static) — the rattle space used, m.
+    pub suspension_deflection_m: [Vec<f64>; 2],
+    /// Dynamic suspension forces [front, rear] c·δ + b·δ̇ (tension positive), N.
+    pub suspension_force_n: [Vec<f64>; 2],
+    /// Driver–seat contact force F = m_d (g + z̈_d), N (positive: in contact).
+    pub contact_force_n: Vec<f64>,
+}
+
+/// One named, unit-bearing column of a [`Response`].
+pub struct Column<'a> {
+    /// Header, e.g. `acc_driver_m_s2`.
+    pub name: String,
+    /// Values, one per sample.
+    pub values: &'a [f64],
+}
+
+impl Response {
+    fn with_capacity(n: usize) -> Self {
+        let v = || Vec::with_capacity(n);
+        Self {
+            t_s: v(),
+            road_m: [v(), v()],
+            road_rate_m_s: [v(), v()],
+            displacement: std::array::from_fn(|_| v()),
+            velocity: std::array::from_fn(|_| v()),
+            acceleration: std::array::from_fn(|_| v()),
+            tyre_load_n: [v(), v()],
+            tyre_deflection_m: [v(), v()],
+            suspension_deflection_m: [v(), v()],
+            suspension_force_n: [v(), v()],
+            contact_force_n: v(),
+        }
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t_s.len()
+    }
+
+    /// True if there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.t_s.is_empty()
+    }
+
+    /// Every column in CSV order with unit-bearing names.
+    pub fn columns<'a>(&'a self) -> Vec<Column<'a>> {
+        let mut c: Vec<(String, &[f64])> = Vec::new();
+        let mut push = |name: String, values: &'a [f64]| c.push((name, values));
+        push("t_s".into(), &self.t_s);
+        let axles = ["front", "rear"];
+        for (i, a) in axles.iter().enumerate() {
+            push(format!("road_{a}_m"), &self.road_m[i]);
+        }
+        for (i, a) in axles.iter().enumerate() {
+            push(format!("road_rate_{a}_m_s"), &self.road_rate_m_s[i]);
+        }
+        let unit = |j: usize, lin: &str, ang: &str| if j == dof::PITCH { ang.to_string() } else { lin.to_string() };
+        for (j, n) in dof::NAMES.iter().enumerate() {
+            push(format!("disp_{n}_{}", unit(j, "m", "rad")), &self.displacement[j]);
+        }
+        for (j, n) in dof::NAMES.iter().enumerate() {
+            push(format!("vel_{n}_{}", unit(j, "m_s", "rad_s")), &self.velocity[j]);
+        }
+        for (j, n) in dof::NAMES.iter().enumerate() {
+            push(format!("acc_{n}_{}", unit(j, "m_s2", "rad_s2")), &self.acceleration[j]);
+        }
+        for (i, a) in axles.iter().enumerate() {
+            push(format!("tyre_load_{a}_n"), &self.tyre_load_n[i]);
+        }
+        for (i, a) in axles.iter().enumerate() {
+            push(format!("tyre_deflection_{a}_m"), &self.tyre_deflection_m[i]);
+        }
+        for (i, a) in axles.iter().enumerate() {
+            push(format!("susp_deflection_{a}_m"), &self.suspension_deflection_m[i]);
+        }
+        for (i, a) in axles.iter().enumerate() {
+            push(format!("susp_force_{a}_n"), &self.suspension_force_n[i]);
+        }
+        push("contact_force_driver_seat_n".into(), &self.contact_force_n);
+        c.into_iter().map(|(name, values)| Column { name, values }).collect()
+    }
+
+    /// The column called `name`, if any.
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.columns().into_iter().find(|c| c.name == name).map(|c| c.values)
+    }
+
+    /// The driver's vertical acceleration z̈_d, m/s².
+    pub fn driver_acceleration(&self) -> &[f64] {
+        &self.acceleration[dof::DRIVER]
+    }
+
+    fn push(&mut self, model: &Model, t: f64, x: &State, u: &Input, u_dot: &Input) {
+        let p = &model.params;
+        let acc = model.accelerations(x, u, u_dot);
+        let loads = model.tyre_loads(x, u, u_dot);
+        self.t_s.push(t);
+        for i in 0..2 {
+            self.road_m[i].push(u[i]);
+            self.road_rate_m_s[i].push(u_dot[i]);
+            self.tyre_load_n[i].push(loads[i]);
+        }
+        for j in 0..NQ {
+            self.displacement[j].push(x[j]);
+            self.velocity[j].push(x[NQ + j]);
+            self.acceleration[j].push(acc[j]);
+        }
+        let (z, th) = (x[dof::BODY], x[dof::PITCH]);
+        let (vz, vth) = (x[NQ + dof::BODY], x[NQ + dof::PITCH]);
+        let axle = [dof::FRONT_AXLE, dof::REAR_AXLE];
+        let arm = [p.a, -p.b];
+        let (cs, bs) = ([p.c_fa, p.c_ra], [p.b_fa, p.b_ra]);
+        for i in 0..2 {
+            self.tyre_deflection_m[i].push(u[i] - x[axle[i]]);
+            let defl = z + arm[i] * th - x[axle[i]];
+            let rate = vz + arm[i] * vth - x[NQ + axle[i]];
+            self.suspension_deflection_m[i].push(defl);
+            self.suspension_force_n[i].push(cs[i] * defl + bs[i] * rate);
+        }
+        self.contact_force_n.push(p.m_d * (G + acc[dof::DRIVER]));
+    }
+}
+
+/// The result of [`simulate`].
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// The assembled model.
+    pub model: Model,
+    /// The run settings used.
+    pub run: RunConfig,
+    /// All time histories.
+    pub response: Response,
+    /// Solver work counters.
+    pub solver_stats: SolverStats,
+}
+
+/// Simulate the bus on `road` with `run`: validate everything, sample the wheel inputs,
+/// integrate with the chosen solver and collect every output.
+pub fn simulate(params: &BusParams, road: &Profile, run: &RunConfig) -> Result<Simulation> {
+    let model = Model::new(params)?;
+    let input = run.sample_input(road, params.wheelbase())?;
+    let x0 = run.initial_state(&model, &input.samples[0])?;
+    let mut response = Response::with_capacity(input.len());
+    let solver_stats = run.solver.integrate(&model, &input, &x0, &mut |k, x| {
+        let u = input.samples[k];
+        let r = input.rate(k);
+        response.push(&model, k as f64 * input.step_s, x, &u, &r);
+    })?;
+    if let Some(i) = response.displacement[dof::BODY].iter().position(|v| !v.is_finite()) {
+        return Err(BusdynError::Numerical { what: run.solver.kind.name().into(), message: format!("non-finite state at t = {} s", i as f64 * run.dt_s) });
+    }
+    Ok(Simulation { model, run: *run, response, solver_stats })
+}
