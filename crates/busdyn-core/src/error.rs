@@ -92,7 +92,11 @@ fn fmt_file(file: &str, line: usize, message: &str) -> String {
 
 impl BusdynError {
     /// Shorthand for [`BusdynError::InvalidValue`].
-    pub fn invalid(name: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
+    pub fn invalid(
+        name: impl Into<String>,
+        value: impl ToString,
+        allowed: impl Into<String>,
+    ) -> Self {
         Self::InvalidValue {
             name: name.into(),
             value: value.to_string(),

@@ -71,12 +71,20 @@ impl WheelPath {
     /// and says how long the profile must be.
     pub fn sample(&self, road: &Profile, step_s: f64, n: usize) -> Result<SampledInput> {
         if !(self.speed_m_s.is_finite() && self.speed_m_s > 0.0) {
-            return Err(BusdynError::invalid("speed (m/s)", self.speed_m_s, "a positive finite speed"));
+            return Err(BusdynError::invalid(
+                "speed (m/s)",
+                self.speed_m_s,
+                "a positive finite speed",
+            ));
         }
         let (first, last) = road.span();
         let s0 = self.front_start_m.unwrap_or(first + self.wheelbase_m);
         if !s0.is_finite() {
-            return Err(BusdynError::invalid("front-wheel start position (m)", s0, "a finite distance"));
+            return Err(BusdynError::invalid(
+                "front-wheel start position (m)",
+                s0,
+                "a finite distance",
+            ));
         }
         let duration = (n - 1) as f64 * step_s;
         let need_from = s0 - self.wheelbase_m;
@@ -99,8 +107,12 @@ impl WheelPath {
         let mut samples = Vec::with_capacity(n);
         for k in 0..n {
             let xf = s0 + self.speed_m_s * (k as f64 * step_s);
-            let zf = road.elevation_at(clamp(xf)).expect("clamped into the profile");
-            let zr = road.elevation_at(clamp(xf - self.wheelbase_m)).expect("clamped into the profile");
+            let zf = road
+                .elevation_at(clamp(xf))
+                .expect("clamped into the profile");
+            let zr = road
+                .elevation_at(clamp(xf - self.wheelbase_m))
+                .expect("clamped into the profile");
             samples.push(Input::new(zf, zr));
         }
         Ok(SampledInput { step_s, samples })

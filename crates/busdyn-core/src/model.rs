@@ -70,12 +70,48 @@ pub struct Link {
 pub fn links(p: &BusParams) -> Vec<Link> {
     let row = |v: [f64; 6]| Vec6::from_row_slice(&v);
     vec![
-        Link { name: "cushion", stiffness: p.c_c, damping: p.b_c, e: row([1.0, -1.0, 0.0, 0.0, 0.0, 0.0]), ground: None },
-        Link { name: "seat_suspension", stiffness: p.c_s, damping: p.b_s, e: row([0.0, 1.0, -1.0, -p.d, 0.0, 0.0]), ground: None },
-        Link { name: "front_suspension", stiffness: p.c_fa, damping: p.b_fa, e: row([0.0, 0.0, 1.0, p.a, -1.0, 0.0]), ground: None },
-        Link { name: "rear_suspension", stiffness: p.c_ra, damping: p.b_ra, e: row([0.0, 0.0, 1.0, -p.b, 0.0, -1.0]), ground: None },
-        Link { name: "front_tyre", stiffness: p.c_ft, damping: p.b_ft, e: row([0.0, 0.0, 0.0, 0.0, 1.0, 0.0]), ground: Some(0) },
-        Link { name: "rear_tyre", stiffness: p.c_rt, damping: p.b_rt, e: row([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), ground: Some(1) },
+        Link {
+            name: "cushion",
+            stiffness: p.c_c,
+            damping: p.b_c,
+            e: row([1.0, -1.0, 0.0, 0.0, 0.0, 0.0]),
+            ground: None,
+        },
+        Link {
+            name: "seat_suspension",
+            stiffness: p.c_s,
+            damping: p.b_s,
+            e: row([0.0, 1.0, -1.0, -p.d, 0.0, 0.0]),
+            ground: None,
+        },
+        Link {
+            name: "front_suspension",
+            stiffness: p.c_fa,
+            damping: p.b_fa,
+            e: row([0.0, 0.0, 1.0, p.a, -1.0, 0.0]),
+            ground: None,
+        },
+        Link {
+            name: "rear_suspension",
+            stiffness: p.c_ra,
+            damping: p.b_ra,
+            e: row([0.0, 0.0, 1.0, -p.b, 0.0, -1.0]),
+            ground: None,
+        },
+        Link {
+            name: "front_tyre",
+            stiffness: p.c_ft,
+            damping: p.b_ft,
+            e: row([0.0, 0.0, 0.0, 0.0, 1.0, 0.0]),
+            ground: Some(0),
+        },
+        Link {
+            name: "rear_tyre",
+            stiffness: p.c_rt,
+            damping: p.b_rt,
+            e: row([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]),
+            ground: Some(1),
+        },
     ]
 }
 
@@ -111,7 +147,9 @@ impl Model {
     pub fn new(params: &BusParams) -> Result<Self> {
         params.validate()?;
         let p = *params;
-        let mass = Mat6::from_diagonal(&Vec6::from_row_slice(&[p.m_d, p.m_s, p.m, p.j_y, p.m_fa, p.m_ra]));
+        let mass = Mat6::from_diagonal(&Vec6::from_row_slice(&[
+            p.m_d, p.m_s, p.m, p.j_y, p.m_fa, p.m_ra,
+        ]));
         let mut damping = Mat6::zeros();
         let mut stiffness = Mat6::zeros();
         let mut input_stiffness = SMatrix::<f64, NQ, NU>::zeros();
@@ -128,13 +166,18 @@ impl Model {
         }
         let mass_inv = Mat6::from_diagonal(&mass.diagonal().map(|m| 1.0 / m));
         let mut a = Mat12::zeros();
-        a.fixed_view_mut::<NQ, NQ>(0, NQ).copy_from(&Mat6::identity());
-        a.fixed_view_mut::<NQ, NQ>(NQ, 0).copy_from(&(-mass_inv * stiffness));
-        a.fixed_view_mut::<NQ, NQ>(NQ, NQ).copy_from(&(-mass_inv * damping));
+        a.fixed_view_mut::<NQ, NQ>(0, NQ)
+            .copy_from(&Mat6::identity());
+        a.fixed_view_mut::<NQ, NQ>(NQ, 0)
+            .copy_from(&(-mass_inv * stiffness));
+        a.fixed_view_mut::<NQ, NQ>(NQ, NQ)
+            .copy_from(&(-mass_inv * damping));
         let mut b0 = Mat12x2::zeros();
-        b0.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(mass_inv * input_stiffness));
+        b0.fixed_view_mut::<NQ, NU>(NQ, 0)
+            .copy_from(&(mass_inv * input_stiffness));
         let mut b1 = Mat12x2::zeros();
-        b1.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(mass_inv * input_damping));
+        b1.fixed_view_mut::<NQ, NU>(NQ, 0)
+            .copy_from(&(mass_inv * input_damping));
         Ok(Self {
             params: p,
             mass,
@@ -161,7 +204,10 @@ impl Model {
     pub fn accelerations(&self, x: &State, u: &Input, u_dot: &Input) -> Vec6 {
         let q = x.fixed_rows::<NQ>(0);
         let v = x.fixed_rows::<NQ>(NQ);
-        self.mass_inv * (self.input_stiffness * u + self.input_damping * u_dot - self.stiffness * q - self.damping * v)
+        self.mass_inv
+            * (self.input_stiffness * u + self.input_damping * u_dot
+                - self.stiffness * q
+                - self.damping * v)
     }
 
     /// Total tyre loads [front, rear], N: `Z = Z_st + c_t (ζ − z_axle) + b_t (ζ̇ − ż_axle)`.

@@ -289,8 +289,9 @@ impl BusParams {
     fn from_file(file: ParamsFile, text: &str, source: &str, style: KeyStyle) -> Result<Self> {
         let present = file.present();
         let mut params = match &file.preset {
-            Some(name) => Self::preset(name)
-                .map_err(|e| BusdynError::file(source, style.line_of_key(text, "preset"), e.to_string()))?,
+            Some(name) => Self::preset(name).map_err(|e| {
+                BusdynError::file(source, style.line_of_key(text, "preset"), e.to_string())
+            })?,
             None => {
                 let missing: Vec<&str> = PARAMS
                     .iter()
@@ -314,12 +315,13 @@ impl BusParams {
         for (name, value) in &present {
             params.set(name, *value)?;
             let info = param_info(name).expect("known key");
-            check_one(info, *value)
-                .map_err(|e| BusdynError::file(source, style.line_of_key(text, name), e.to_string()))?;
+            check_one(info, *value).map_err(|e| {
+                BusdynError::file(source, style.line_of_key(text, name), e.to_string())
+            })?;
         }
-        params.validate().map_err(|e| {
-            BusdynError::file(source, style.line_of_key(text, "d"), e.to_string())
-        })?;
+        params
+            .validate()
+            .map_err(|e| BusdynError::file(source, style.line_of_key(text, "d"), e.to_string()))?;
         Ok(params)
     }
 
@@ -328,7 +330,13 @@ impl BusParams {
         let mut s = String::new();
         for p in PARAMS {
             let v = self.get(p.name).expect("known");
-            s.push_str(&format!("{:<5} = {:<12} # {}, {}\n", p.name, fmt_num(v), p.description, p.unit));
+            s.push_str(&format!(
+                "{:<5} = {:<12} # {}, {}\n",
+                p.name,
+                fmt_num(v),
+                p.description,
+                p.unit
+            ));
         }
         s
     }
@@ -348,7 +356,9 @@ fn check_one(p: &ParamInfo, v: f64) -> Result<()> {
         ParamKind::Mass | ParamKind::Inertia | ParamKind::Stiffness if v <= 0.0 => {
             Err(BusdynError::invalid(name, v, "a positive number"))
         }
-        ParamKind::Damping if v < 0.0 => Err(BusdynError::invalid(name, v, "zero or a positive number")),
+        ParamKind::Damping if v < 0.0 => {
+            Err(BusdynError::invalid(name, v, "zero or a positive number"))
+        }
         ParamKind::Length if (p.name == "a" || p.name == "b") && v <= 0.0 => {
             Err(BusdynError::invalid(name, v, "a positive distance"))
         }

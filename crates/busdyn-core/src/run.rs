@@ -29,7 +29,11 @@ impl FromStr for InitialState {
         match s.trim().to_ascii_lowercase().as_str() {
             "zero" => Ok(Self::Zero),
             "equilibrium" => Ok(Self::Equilibrium),
-            _ => Err(BusdynError::invalid("initial state", s, "zero or equilibrium")),
+            _ => Err(BusdynError::invalid(
+                "initial state",
+                s,
+                "zero or equilibrium",
+            )),
         }
     }
 }
@@ -54,7 +58,14 @@ pub struct RunConfig {
 
 impl Default for RunConfig {
     fn default() -> Self {
-        Self { speed_kmh: 80.0, duration_s: 7.0, dt_s: 1e-3, solver: SolverConfig::default(), initial: InitialState::Zero, front_start_m: None }
+        Self {
+            speed_kmh: 80.0,
+            duration_s: 7.0,
+            dt_s: 1e-3,
+            solver: SolverConfig::default(),
+            initial: InitialState::Zero,
+            front_start_m: None,
+        }
     }
 }
 
@@ -72,36 +83,65 @@ impl RunConfig {
     /// Check speed, duration and step; T must be a whole number of steps.
     pub fn validate(&self) -> Result<()> {
         if !(self.speed_kmh.is_finite() && self.speed_kmh > 0.0 && self.speed_kmh <= 400.0) {
-            return Err(BusdynError::invalid("speed (km/h)", self.speed_kmh, "a speed in (0, 400] km/h"));
+            return Err(BusdynError::invalid(
+                "speed (km/h)",
+                self.speed_kmh,
+                "a speed in (0, 400] km/h",
+            ));
         }
         if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
-            return Err(BusdynError::invalid("duration (s)", self.duration_s, "a positive duration"));
+            return Err(BusdynError::invalid(
+                "duration (s)",
+                self.duration_s,
+                "a positive duration",
+            ));
         }
         if !(self.dt_s.is_finite() && self.dt_s > 0.0 && self.dt_s <= 0.1) {
-            return Err(BusdynError::invalid("output step dt (s)", self.dt_s, "a step in (0, 0.1] s; 1e-3 (1 kHz) is the default"));
+            return Err(BusdynError::invalid(
+                "output step dt (s)",
+                self.dt_s,
+                "a step in (0, 0.1] s; 1e-3 (1 kHz) is the default",
+            ));
         }
         let steps = self.duration_s / self.dt_s;
         if steps < 1.0 - 1e-9 {
-            return Err(BusdynError::invalid("duration (s)", self.duration_s, format!("at least one step dt = {} s", self.dt_s)));
+            return Err(BusdynError::invalid(
+                "duration (s)",
+                self.duration_s,
+                format!("at least one step dt = {} s", self.dt_s),
+            ));
         }
         if (steps - steps.round()).abs() > 1e-6 * steps.max(1.0) {
-            return Err(BusdynError::invalid("duration (s)", self.duration_s, format!("a whole number of steps dt = {} s", self.dt_s)));
+            return Err(BusdynError::invalid(
+                "duration (s)",
+                self.duration_s,
+                format!("a whole number of steps dt = {} s", self.dt_s),
+            ));
         }
         if steps > 2e8 {
-            return Err(BusdynError::invalid("duration/dt", steps, "at most 2·10^8 steps"));
+            return Err(BusdynError::invalid(
+                "duration/dt",
+                steps,
+                "at most 2·10^8 steps",
+            ));
         }
         self.solver.validate()
     }
 
     /// The wheels' path for a vehicle of wheelbase `l`.
     pub fn wheel_path(&self, wheelbase_m: f64) -> WheelPath {
-        WheelPath { speed_m_s: self.speed_m_s(), wheelbase_m, front_start_m: self.front_start_m }
+        WheelPath {
+            speed_m_s: self.speed_m_s(),
+            wheelbase_m,
+            front_start_m: self.front_start_m,
+        }
     }
 
     /// Sample the road under both wheels on this run's time grid.
     pub fn sample_input(&self, road: &Profile, wheelbase_m: f64) -> Result<SampledInput> {
         self.validate()?;
-        self.wheel_path(wheelbase_m).sample(road, self.dt_s, self.n_samples())
+        self.wheel_path(wheelbase_m)
+            .sample(road, self.dt_s, self.n_samples())
     }
 
     /// Initial state for `model` and the inputs at t = 0.
@@ -194,15 +234,30 @@ impl Response {
         for (i, a) in axles.iter().enumerate() {
             push(format!("road_rate_{a}_m_s"), &self.road_rate_m_s[i]);
         }
-        let unit = |j: usize, lin: &str, ang: &str| if j == dof::PITCH { ang.to_string() } else { lin.to_string() };
+        let unit = |j: usize, lin: &str, ang: &str| {
+            if j == dof::PITCH {
+                ang.to_string()
+            } else {
+                lin.to_string()
+            }
+        };
         for (j, n) in dof::NAMES.iter().enumerate() {
-            push(format!("disp_{n}_{}", unit(j, "m", "rad")), &self.displacement[j]);
+            push(
+                format!("disp_{n}_{}", unit(j, "m", "rad")),
+                &self.displacement[j],
+            );
         }
         for (j, n) in dof::NAMES.iter().enumerate() {
-            push(format!("vel_{n}_{}", unit(j, "m_s", "rad_s")), &self.velocity[j]);
+            push(
+                format!("vel_{n}_{}", unit(j, "m_s", "rad_s")),
+                &self.velocity[j],
+            );
         }
         for (j, n) in dof::NAMES.iter().enumerate() {
-            push(format!("acc_{n}_{}", unit(j, "m_s2", "rad_s2")), &self.acceleration[j]);
+            push(
+                format!("acc_{n}_{}", unit(j, "m_s2", "rad_s2")),
+                &self.acceleration[j],
+            );
         }
         for (i, a) in axles.iter().enumerate() {
             push(format!("tyre_load_{a}_n"), &self.tyre_load_n[i]);
@@ -211,18 +266,26 @@ impl Response {
             push(format!("tyre_deflection_{a}_m"), &self.tyre_deflection_m[i]);
         }
         for (i, a) in axles.iter().enumerate() {
-            push(format!("susp_deflection_{a}_m"), &self.suspension_deflection_m[i]);
+            push(
+                format!("susp_deflection_{a}_m"),
+                &self.suspension_deflection_m[i],
+            );
         }
         for (i, a) in axles.iter().enumerate() {
             push(format!("susp_force_{a}_n"), &self.suspension_force_n[i]);
         }
         push("contact_force_driver_seat_n".into(), &self.contact_force_n);
-        c.into_iter().map(|(name, values)| Column { name, values }).collect()
+        c.into_iter()
+            .map(|(name, values)| Column { name, values })
+            .collect()
     }
 
     /// The column called `name`, if any.
     pub fn column(&self, name: &str) -> Option<&[f64]> {
-        self.columns().into_iter().find(|c| c.name == name).map(|c| c.values)
+        self.columns()
+            .into_iter()
+            .find(|c| c.name == name)
+            .map(|c| c.values)
     }
 
     /// The driver's vertical acceleration z̈_d, m/s².
@@ -286,8 +349,19 @@ pub fn simulate(params: &BusParams, road: &Profile, run: &RunConfig) -> Result<S
         let r = input.rate(k);
         response.push(&model, k as f64 * input.step_s, x, &u, &r);
     })?;
-    if let Some(i) = response.displacement[dof::BODY].iter().position(|v| !v.is_finite()) {
-        return Err(BusdynError::Numerical { what: run.solver.kind.name().into(), message: format!("non-finite state at t = {} s", i as f64 * run.dt_s) });
+    if let Some(i) = response.displacement[dof::BODY]
+        .iter()
+        .position(|v| !v.is_finite())
+    {
+        return Err(BusdynError::Numerical {
+            what: run.solver.kind.name().into(),
+            message: format!("non-finite state at t = {} s", i as f64 * run.dt_s),
+        });
     }
-    Ok(Simulation { model, run: *run, response, solver_stats })
+    Ok(Simulation {
+        model,
+        run: *run,
+        response,
+        solver_stats,
+    })
 }

@@ -13,7 +13,11 @@ const RIGHT: &[&str] = &["elevation_right_m", "right_m"];
 /// Errors name `source` and the 1-based line.
 pub fn profile_from_csv_str(text: &str, source: &str) -> Result<Profile> {
     if text.trim().is_empty() {
-        return Err(BusdynError::file(source, 0, "the file is empty; expected a header `distance_m,elevation_m[,elevation_right_m]` and at least two rows"));
+        return Err(BusdynError::file(
+            source,
+            0,
+            "the file is empty; expected a header `distance_m,elevation_m[,elevation_right_m]` and at least two rows",
+        ));
     }
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(false)
@@ -24,7 +28,13 @@ pub fn profile_from_csv_str(text: &str, source: &str) -> Result<Profile> {
     let mut records = rdr.records();
     let (header, header_line) = loop {
         match records.next() {
-            None => return Err(BusdynError::file(source, 0, "no header line; expected `distance_m,elevation_m[,elevation_right_m]`")),
+            None => {
+                return Err(BusdynError::file(
+                    source,
+                    0,
+                    "no header line; expected `distance_m,elevation_m[,elevation_right_m]`",
+                ));
+            }
             Some(Err(e)) => return Err(csv_error(source, &e)),
             Some(Ok(r)) if r.iter().all(|c| c.is_empty()) => continue,
             Some(Ok(r)) => {
@@ -38,14 +48,24 @@ pub fn profile_from_csv_str(text: &str, source: &str) -> Result<Profile> {
         return Err(BusdynError::file(
             source,
             header_line,
-            format!("missing header: found numbers `{}`; the first line must name the columns `distance_m,elevation_m[,elevation_right_m]`", header.iter().collect::<Vec<_>>().join(",")),
+            format!(
+                "missing header: found numbers `{}`; the first line must name the columns `distance_m,elevation_m[,elevation_right_m]`",
+                header.iter().collect::<Vec<_>>().join(",")
+            ),
         ));
     }
     let two_track = match names.len() {
         2 => false,
         3 => true,
         n => {
-            return Err(BusdynError::file(source, header_line, format!("bad header: {n} columns `{}`; expected `distance_m,elevation_m` or `distance_m,elevation_m,elevation_right_m`", names.join(","))));
+            return Err(BusdynError::file(
+                source,
+                header_line,
+                format!(
+                    "bad header: {n} columns `{}`; expected `distance_m,elevation_m` or `distance_m,elevation_m,elevation_right_m`",
+                    names.join(",")
+                ),
+            ));
         }
     };
     let ok = |name: &str, allowed: &[&str]| allowed.contains(&name);
@@ -53,7 +73,10 @@ pub fn profile_from_csv_str(text: &str, source: &str) -> Result<Profile> {
         return Err(BusdynError::file(
             source,
             header_line,
-            format!("bad header `{}`; expected `distance_m,elevation_m` or `distance_m,elevation_m,elevation_right_m`", names.join(",")),
+            format!(
+                "bad header `{}`; expected `distance_m,elevation_m` or `distance_m,elevation_m,elevation_right_m`",
+                names.join(",")
+            ),
         ));
     }
     let ncol = names.len();
@@ -65,19 +88,37 @@ pub fn profile_from_csv_str(text: &str, source: &str) -> Result<Profile> {
             continue;
         }
         if rec.len() != ncol {
-            return Err(BusdynError::file(source, line, format!("{} cells, expected {ncol} as in the header", rec.len())));
+            return Err(BusdynError::file(
+                source,
+                line,
+                format!("{} cells, expected {ncol} as in the header", rec.len()),
+            ));
         }
         for (j, cell) in rec.iter().enumerate() {
             let v: f64 = cell.parse().map_err(|_| {
-                BusdynError::file(source, line, format!("column `{}`: `{cell}` is not a number", names[j]))
+                BusdynError::file(
+                    source,
+                    line,
+                    format!("column `{}`: `{cell}` is not a number", names[j]),
+                )
             })?;
             if !v.is_finite() {
-                return Err(BusdynError::file(source, line, format!("column `{}`: {cell} is not a finite number", names[j])));
+                return Err(BusdynError::file(
+                    source,
+                    line,
+                    format!("column `{}`: {cell} is not a finite number", names[j]),
+                ));
             }
             if j == 0 {
                 if let Some(&prev) = cols[0].last() {
                     if v <= prev {
-                        return Err(BusdynError::file(source, line, format!("distance {v} m does not increase (previous row {prev} m); distances must be strictly increasing")));
+                        return Err(BusdynError::file(
+                            source,
+                            line,
+                            format!(
+                                "distance {v} m does not increase (previous row {prev} m); distances must be strictly increasing"
+                            ),
+                        ));
                     }
                 }
             }
@@ -85,7 +126,14 @@ pub fn profile_from_csv_str(text: &str, source: &str) -> Result<Profile> {
         }
     }
     if cols[0].len() < 2 {
-        return Err(BusdynError::file(source, 0, format!("{} data row(s); a profile needs at least two points", cols[0].len())));
+        return Err(BusdynError::file(
+            source,
+            0,
+            format!(
+                "{} data row(s); a profile needs at least two points",
+                cols[0].len()
+            ),
+        ));
     }
     let mut it = cols.into_iter();
     let (x, l) = (it.next().expect("col"), it.next().expect("col"));

@@ -17,7 +17,11 @@ pub const DEFAULT_ROAD_LABEL: &str = "default road (synthetic stand-in for the p
 pub fn default_road_spec() -> (Iso8608, Bump, MovingAverageBandPass) {
     (
         Iso8608::class(RoadClass::A, 250.0, 0.05, 2021),
-        Bump { height_m: 0.04, length_m: 8.0, center_m: 80.0 },
+        Bump {
+            height_m: 0.04,
+            length_m: 8.0,
+            center_m: 80.0,
+        },
         MovingAverageBandPass::PAPER,
     )
 }
@@ -36,6 +40,7 @@ pub fn generate_default_road() -> Result<Profile> {
 pub fn default_road() -> &'static Profile {
     static ROAD: OnceLock<Profile> = OnceLock::new();
     ROAD.get_or_init(|| {
-        profile_from_csv_str(DEFAULT_ROAD_CSV, "default road").expect("the shipped default road parses (tested)")
+        profile_from_csv_str(DEFAULT_ROAD_CSV, "default road")
+            .expect("the shipped default road parses (tested)")
     })
 }

@@ -19,13 +19,25 @@ impl Bump {
     /// Check the bump: finite values and a positive length.
     pub fn validate(&self) -> Result<()> {
         if !self.height_m.is_finite() {
-            return Err(BusdynError::invalid("bump height (m)", self.height_m, "a finite number"));
+            return Err(BusdynError::invalid(
+                "bump height (m)",
+                self.height_m,
+                "a finite number",
+            ));
         }
         if !(self.length_m.is_finite() && self.length_m > 0.0) {
-            return Err(BusdynError::invalid("bump length (m)", self.length_m, "a positive length"));
+            return Err(BusdynError::invalid(
+                "bump length (m)",
+                self.length_m,
+                "a positive length",
+            ));
         }
         if !self.center_m.is_finite() {
-            return Err(BusdynError::invalid("bump position (m)", self.center_m, "a finite distance"));
+            return Err(BusdynError::invalid(
+                "bump position (m)",
+                self.center_m,
+                "a finite distance",
+            ));
         }
         Ok(())
     }
@@ -44,7 +56,10 @@ impl Bump {
     pub fn apply(&self, p: &Profile) -> Result<Profile> {
         self.validate()?;
         let (a, b) = p.span();
-        let (lo, hi) = (self.center_m - 0.5 * self.length_m, self.center_m + 0.5 * self.length_m);
+        let (lo, hi) = (
+            self.center_m - 0.5 * self.length_m,
+            self.center_m + 0.5 * self.length_m,
+        );
         if lo < a || hi > b {
             return Err(BusdynError::invalid(
                 "bump extent (m)",

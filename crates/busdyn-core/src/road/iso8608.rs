@@ -42,7 +42,16 @@ pub enum RoadClass {
 
 impl RoadClass {
     /// Every class, best first.
-    pub const ALL: [RoadClass; 8] = [Self::A, Self::B, Self::C, Self::D, Self::E, Self::F, Self::G, Self::H];
+    pub const ALL: [RoadClass; 8] = [
+        Self::A,
+        Self::B,
+        Self::C,
+        Self::D,
+        Self::E,
+        Self::F,
+        Self::G,
+        Self::H,
+    ];
 
     /// Geometric-mean Gd(n0) of the class, m³ (ISO 8608 Table; road.md §1.2).
     pub fn gd_n0(self) -> f64 {
@@ -70,7 +79,13 @@ impl FromStr for RoadClass {
             "F" => 5,
             "G" => 6,
             "H" => 7,
-            _ => return Err(BusdynError::invalid("ISO 8608 road class", s, "one of A, B, C, D, E, F, G, H")),
+            _ => {
+                return Err(BusdynError::invalid(
+                    "ISO 8608 road class",
+                    s,
+                    "one of A, B, C, D, E, F, G, H",
+                ));
+            }
         };
         Ok(Self::ALL[i])
     }
@@ -104,7 +119,15 @@ pub struct Iso8608 {
 impl Iso8608 {
     /// A class-table road: w = 2 and the class-table band 0.011–2.83 cycles/m (road.md §1.3).
     pub fn class(class: RoadClass, length_m: f64, spacing_m: f64, seed: u64) -> Self {
-        Self { gd_n0: class.gd_n0(), waviness: 2.0, n_min: 0.011, n_max: 2.83, length_m, spacing_m, seed }
+        Self {
+            gd_n0: class.gd_n0(),
+            waviness: 2.0,
+            n_min: 0.011,
+            n_max: 2.83,
+            length_m,
+            spacing_m,
+            seed,
+        }
     }
 
     /// Target one-sided displacement PSD at `n` cycles/m, m³.
@@ -120,28 +143,48 @@ impl Iso8608 {
     /// Check every setting and say what is allowed.
     pub fn validate(&self) -> Result<()> {
         let pos = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(BusdynError::invalid(name, v, "a positive finite number")) }
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(BusdynError::invalid(name, v, "a positive finite number"))
+            }
         };
         pos("ISO 8608 Gd(n0) (m^3)", self.gd_n0)?;
         pos("ISO 8608 length (m)", self.length_m)?;
         pos("ISO 8608 spacing (m)", self.spacing_m)?;
         pos("ISO 8608 n_min (cycles/m)", self.n_min)?;
         if !(self.waviness.is_finite() && (0.0..=5.0).contains(&self.waviness)) {
-            return Err(BusdynError::invalid("ISO 8608 waviness w", self.waviness, "a number in 0..5 (measured roads: about 1.8–2.2)"));
+            return Err(BusdynError::invalid(
+                "ISO 8608 waviness w",
+                self.waviness,
+                "a number in 0..5 (measured roads: about 1.8–2.2)",
+            ));
         }
         let nyq = 0.5 / self.spacing_m;
-        if !(self.n_max.is_finite() && self.n_max > self.n_min && self.n_max <= nyq * (1.0 + 1e-12)) {
+        if !(self.n_max.is_finite() && self.n_max > self.n_min && self.n_max <= nyq * (1.0 + 1e-12))
+        {
             return Err(BusdynError::invalid(
                 "ISO 8608 n_max (cycles/m)",
                 self.n_max,
-                format!("above n_min = {} and at most the Nyquist frequency 1/(2·spacing) = {nyq}", self.n_min),
+                format!(
+                    "above n_min = {} and at most the Nyquist frequency 1/(2·spacing) = {nyq}",
+                    self.n_min
+                ),
             ));
         }
         if self.n_points() < 4 {
-            return Err(BusdynError::invalid("ISO 8608 length (m)", self.length_m, "at least three spacings"));
+            return Err(BusdynError::invalid(
+                "ISO 8608 length (m)",
+                self.length_m,
+                "at least three spacings",
+            ));
         }
         if self.n_points() > 100_000_000 {
-            return Err(BusdynError::invalid("ISO 8608 length/spacing", self.n_points(), "at most 10^8 points"));
+            return Err(BusdynError::invalid(
+                "ISO 8608 length/spacing",
+                self.n_points(),
+                "at most 10^8 points",
+            ));
         }
         Ok(())
     }
@@ -171,10 +214,21 @@ impl Iso8608 {
         let mut planner = RealFftPlanner::<f64>::new();
         let c2r = planner.plan_fft_inverse(n);
         let mut out = c2r.make_output_vec();
-        c2r.process(&mut spec, &mut out).map_err(|e| BusdynError::Numerical { what: "ISO 8608 inverse FFT".into(), message: e.to_string() })?;
+        c2r.process(&mut spec, &mut out)
+            .map_err(|e| BusdynError::Numerical {
+                what: "ISO 8608 inverse FFT".into(),
+                message: e.to_string(),
+            })?;
         out.truncate(npts);
         let x = (0..npts).map(|i| i as f64 * dx).collect();
-        Profile::new(x, out, format!("ISO 8608 Gd(n0)={:.3e} m^3 w={} seed={}", self.gd_n0, self.waviness, self.seed))
+        Profile::new(
+            x,
+            out,
+            format!(
+                "ISO 8608 Gd(n0)={:.3e} m^3 w={} seed={}",
+                self.gd_n0, self.waviness, self.seed
+            ),
+        )
     }
 }
 

@@ -18,24 +18,50 @@ pub struct Profile {
 
 impl Profile {
     /// A single-track profile; checks finiteness, at least two points and increasing distance.
-    pub fn new(distance_m: Vec<f64>, elevation_m: Vec<f64>, source: impl Into<String>) -> Result<Self> {
+    pub fn new(
+        distance_m: Vec<f64>,
+        elevation_m: Vec<f64>,
+        source: impl Into<String>,
+    ) -> Result<Self> {
         let source = source.into();
         check_axis(&distance_m, &elevation_m, &source)?;
-        Ok(Self { distance_m, elevation_m, tracks_m: None, source })
+        Ok(Self {
+            distance_m,
+            elevation_m,
+            tracks_m: None,
+            source,
+        })
     }
 
     /// A two-track profile; the in-plane track is the average (left + right) / 2.
-    pub fn two_track(distance_m: Vec<f64>, left_m: Vec<f64>, right_m: Vec<f64>, source: impl Into<String>) -> Result<Self> {
+    pub fn two_track(
+        distance_m: Vec<f64>,
+        left_m: Vec<f64>,
+        right_m: Vec<f64>,
+        source: impl Into<String>,
+    ) -> Result<Self> {
         let source = source.into();
         check_axis(&distance_m, &left_m, &source)?;
         check_axis(&distance_m, &right_m, &source)?;
-        let avg = left_m.iter().zip(&right_m).map(|(l, r)| 0.5 * (l + r)).collect();
-        Ok(Self { distance_m, elevation_m: avg, tracks_m: Some((left_m, right_m)), source })
+        let avg = left_m
+            .iter()
+            .zip(&right_m)
+            .map(|(l, r)| 0.5 * (l + r))
+            .collect();
+        Ok(Self {
+            distance_m,
+            elevation_m: avg,
+            tracks_m: Some((left_m, right_m)),
+            source,
+        })
     }
 
     /// First and last distance, m.
     pub fn span(&self) -> (f64, f64) {
-        (self.distance_m[0], *self.distance_m.last().expect("at least two points"))
+        (
+            self.distance_m[0],
+            *self.distance_m.last().expect("at least two points"),
+        )
     }
 
     /// Length covered, m.
@@ -67,12 +93,20 @@ impl Profile {
 
     /// A copy with `f` applied to the in-plane track (and to each track of a two-track profile).
     pub fn map_tracks(&self, f: impl Fn(&[f64], &[f64]) -> Vec<f64>) -> Self {
-        let tracks = self.tracks_m.as_ref().map(|(l, r)| (f(&self.distance_m, l), f(&self.distance_m, r)));
+        let tracks = self
+            .tracks_m
+            .as_ref()
+            .map(|(l, r)| (f(&self.distance_m, l), f(&self.distance_m, r)));
         let elevation = match &tracks {
             Some((l, r)) => l.iter().zip(r).map(|(a, b)| 0.5 * (a + b)).collect(),
             None => f(&self.distance_m, &self.elevation_m),
         };
-        Self { distance_m: self.distance_m.clone(), elevation_m: elevation, tracks_m: tracks, source: self.source.clone() }
+        Self {
+            distance_m: self.distance_m.clone(),
+            elevation_m: elevation,
+            tracks_m: tracks,
+            source: self.source.clone(),
+        }
     }
 }
 

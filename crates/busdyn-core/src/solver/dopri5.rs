@@ -57,7 +57,13 @@ const FAC_MAX: f64 = 10.0;
 const MAX_STEPS_PER_INTERVAL: u32 = 100_000;
 
 impl Integrator for Dopri5 {
-    fn integrate(&self, model: &Model, input: &SampledInput, x0: &State, out: &mut dyn FnMut(usize, &State)) -> Result<SolverStats> {
+    fn integrate(
+        &self,
+        model: &Model,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats> {
         let big_h = input.step_s;
         let mut stats = SolverStats::default();
         let mut x = *x0;
@@ -74,15 +80,26 @@ impl Integrator for Dopri5 {
             while tau < big_h {
                 steps += 1;
                 if steps > MAX_STEPS_PER_INTERVAL {
-                    return Err(BusdynError::Numerical { what: "dopri5".into(), message: format!("more than {MAX_STEPS_PER_INTERVAL} steps in interval {k}; loosen rtol/atol") });
+                    return Err(BusdynError::Numerical {
+                        what: "dopri5".into(),
+                        message: format!(
+                            "more than {MAX_STEPS_PER_INTERVAL} steps in interval {k}; loosen rtol/atol"
+                        ),
+                    });
                 }
                 let last = tau + h >= big_h * (1.0 - 1e-12);
                 let hh = if last { big_h - tau } else { h };
                 let k2 = f(tau + C2 * hh, &(x + k1 * (A21 * hh)));
                 let k3 = f(tau + C3 * hh, &(x + (k1 * A31 + k2 * A32) * hh));
                 let k4 = f(tau + C4 * hh, &(x + (k1 * A41 + k2 * A42 + k3 * A43) * hh));
-                let k5 = f(tau + C5 * hh, &(x + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * hh));
-                let k6 = f(tau + hh, &(x + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * hh));
+                let k5 = f(
+                    tau + C5 * hh,
+                    &(x + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * hh),
+                );
+                let k6 = f(
+                    tau + hh,
+                    &(x + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * hh),
+                );
                 let xn = x + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * hh;
                 let k7 = f(tau + hh, &xn);
                 stats.rhs_evaluations += 6;
@@ -94,9 +111,16 @@ impl Integrator for Dopri5 {
                 }
                 let err = (acc / NX as f64).sqrt();
                 if !err.is_finite() {
-                    return Err(BusdynError::Numerical { what: "dopri5".into(), message: format!("non-finite error estimate in interval {k}") });
+                    return Err(BusdynError::Numerical {
+                        what: "dopri5".into(),
+                        message: format!("non-finite error estimate in interval {k}"),
+                    });
                 }
-                let fac = if err == 0.0 { FAC_MAX } else { (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, FAC_MAX) };
+                let fac = if err == 0.0 {
+                    FAC_MAX
+                } else {
+                    (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, FAC_MAX)
+                };
                 if err <= 1.0 {
                     tau = if last { big_h } else { tau + hh };
                     x = xn;
@@ -108,7 +132,10 @@ impl Integrator for Dopri5 {
                     stats.rejected_steps += 1;
                     h = hh * fac.min(1.0);
                     if h < big_h * 1e-12 {
-                        return Err(BusdynError::Numerical { what: "dopri5".into(), message: format!("step size underflow in interval {k}") });
+                        return Err(BusdynError::Numerical {
+                            what: "dopri5".into(),
+                            message: format!("step size underflow in interval {k}"),
+                        });
                     }
                 }
             }

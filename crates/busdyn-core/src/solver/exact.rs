@@ -1,78 +1,137 @@
-use nalgebra::SMatrix;
+use nalgebra::{DMatrix, SMatrix, SVector};
 
 use super::{Integrator, SolverStats};
 use crate::error::{BusdynError, Result};
 use crate::excitation::SampledInput;
-use crate::model::{Mat12, Mat12x2, Model, NU, NX, State};
+use crate::model::{Model, NU, NX, State};
+
+/// The exact discretisation of the bus model: [`Foh`] with 12 states and 2 inputs.
+pub type FohDiscretisation = Foh<NX, NU>;
 
 /// The exact discretisation of `ẋ = A x + B0 u + B1 u̇` for piecewise-linear u with kinks on
-/// the sample grid (reference/solvers.md §3).
+/// the sample grid (reference/solvers.md §3), for any N states and M inputs.
 ///
 /// The rate term is removed by the change of state `x̃ = x − B1 u`, which gives
 /// `ẋ̃ = A x̃ + (B0 + A B1) u`; its first-order-hold recurrence
 /// `x̃_{k+1} = Φ x̃_k + (Γ0 − Γ1) u_k + Γ1 u_{k+1}` is exact at the samples. Φ, Γ0 and Γ1 come
-/// from one 16×16 matrix exponential (Van Loan's block method), which also covers a singular A.
+/// from one (N+2M)² matrix exponential (Van Loan's block method), which also covers a singular A.
 #[derive(Debug, Clone, Copy)]
-pub struct Exact;
-
-/// Φ = e^{Ah} and the FOH input matrices for one model and one step h.
-#[derive(Debug, Clone, Copy)]
-pub struct FohDiscretisation {
+pub struct Foh<const N: usize, const M: usize> {
     /// Step h, s.
     pub step_s: f64,
     /// State transition Φ = e^{Ah}.
-    pub phi: Mat12,
+    pub phi: SMatrix<f64, N, N>,
     /// Γ0 − Γ1, multiplies u_k.
-    pub gamma_now: Mat12x2,
+    pub gamma_now: SMatrix<f64, N, M>,
     /// Γ1, multiplies u_{k+1}.
-    pub gamma_next: Mat12x2,
+    pub gamma_next: SMatrix<f64, N, M>,
     /// B1, the map between the physical and the shifted state.
-    pub b1: Mat12x2,
+    pub b1: SMatrix<f64, N, M>,
 }
 
-impl FohDiscretisation {
-    /// Discretise `model` at step `h` (one matrix exponential; compute once per parameter set).
-    pub fn new(model: &Model, step_s: f64) -> Result<Self> {
+impl<const N: usize, const M: usize> Foh<N, M> {
+    /// Discretise `ẋ = A x + B0 u + B1 u̇` at step `h` (one matrix exponential).
+    pub fn new(
+        a: &SMatrix<f64, N, N>,
+        b0: &SMatrix<f64, N, M>,
+        b1: &SMatrix<f64, N, M>,
+        step_s: f64,
+    ) -> Result<Self> {
         if !(step_s.is_finite() && step_s > 0.0) {
-            return Err(BusdynError::invalid("time step (s)", step_s, "a positive finite step"));
+            return Err(BusdynError::invalid(
+                "time step (s)",
+                step_s,
+                "a positive finite step",
+            ));
         }
-        const NB: usize = NX + 2 * NU;
-        let b_shift = model.b0 + model.a * model.b1;
-        let mut blk = SMatrix::<f64, NB, NB>::zeros();
-        blk.fixed_view_mut::<NX, NX>(0, 0).copy_from(&(model.a * step_s));
-        blk.fixed_view_mut::<NX, NU>(0, NX).copy_from(&(b_shift * step_s));
-        blk.fixed_view_mut::<NU, NU>(NX, NX + NU).copy_from(&SMatrix::<f64, NU, NU>::identity());
+        let b_shift = b0 + a * b1;
+        // The block is built once per parameter set, so a heap matrix costs nothing here.
+        let nb = N + 2 * M;
+        let mut blk = DMatrix::<f64>::zeros(nb, nb);
+        blk.view_mut((0, 0), (N, N)).copy_from(&(a * step_s));
+        blk.view_mut((0, N), (N, M)).copy_from(&(b_shift * step_s));
+        blk.view_mut((N, N + M), (M, M))
+            .copy_from(&DMatrix::<f64>::identity(M, M));
         let e = blk.exp();
         if e.iter().any(|v| !v.is_finite()) {
-            return Err(BusdynError::Numerical { what: "matrix exponential".into(), message: format!("non-finite result for step {step_s} s") });
+            return Err(BusdynError::Numerical {
+                what: "matrix exponential".into(),
+                message: format!("non-finite result for step {step_s} s"),
+            });
         }
-        let phi: Mat12 = e.fixed_view::<NX, NX>(0, 0).into_owned();
-        let gamma0: Mat12x2 = e.fixed_view::<NX, NU>(0, NX).into_owned();
-        let gamma1: Mat12x2 = e.fixed_view::<NX, NU>(0, NX + NU).into_owned();
-        Ok(Self { step_s, phi, gamma_now: gamma0 - gamma1, gamma_next: gamma1, b1: model.b1 })
+        let phi = SMatrix::<f64, N, N>::from_fn(|i, j| e[(i, j)]);
+        let gamma0 = SMatrix::<f64, N, M>::from_fn(|i, j| e[(i, N + j)]);
+        let gamma1 = SMatrix::<f64, N, M>::from_fn(|i, j| e[(i, N + M + j)]);
+        Ok(Self {
+            step_s,
+            phi,
+            gamma_now: gamma0 - gamma1,
+            gamma_next: gamma1,
+            b1: *b1,
+        })
     }
 
-    /// Run the recurrence over `input` (whose step must equal this discretisation's).
-    pub fn run(&self, input: &SampledInput, x0: &State, out: &mut dyn FnMut(usize, &State)) -> Result<SolverStats> {
-        let rel = (input.step_s - self.step_s).abs() / self.step_s;
-        if rel > 1e-12 {
-            return Err(BusdynError::invalid("input step (s)", input.step_s, format!("equal to the discretisation step {} s", self.step_s)));
-        }
-        let u = &input.samples;
+    /// Run the recurrence over inputs `u` (sampled at this step), from the physical state `x0`,
+    /// calling `out(k, &x_k)` with the physical state at each sample.
+    pub fn run_samples(
+        &self,
+        u: &[SVector<f64, M>],
+        x0: &SVector<f64, N>,
+        out: &mut dyn FnMut(usize, &SVector<f64, N>),
+    ) {
         let mut xs = x0 - self.b1 * u[0];
         out(0, x0);
-        for k in 0..u.len() - 1 {
+        for k in 0..u.len().saturating_sub(1) {
             xs = self.phi * xs + self.gamma_now * u[k] + self.gamma_next * u[k + 1];
             let x = xs + self.b1 * u[k + 1];
             out(k + 1, &x);
         }
-        let steps = (u.len() - 1) as u64;
-        Ok(SolverStats { rhs_evaluations: 0, accepted_steps: steps, rejected_steps: 0 })
     }
 }
 
+impl Foh<NX, NU> {
+    /// Discretise the bus `model` at step `h` (compute once per parameter set and step).
+    pub fn from_model(model: &Model, step_s: f64) -> Result<Self> {
+        Self::new(&model.a, &model.b0, &model.b1, step_s)
+    }
+
+    /// Run over `input` (whose step must equal this discretisation's).
+    pub fn run(
+        &self,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats> {
+        let rel = (input.step_s - self.step_s).abs() / self.step_s;
+        if rel > 1e-12 {
+            return Err(BusdynError::invalid(
+                "input step (s)",
+                input.step_s,
+                format!("equal to the discretisation step {} s", self.step_s),
+            ));
+        }
+        self.run_samples(&input.samples, x0, out);
+        let steps = (input.len() - 1) as u64;
+        Ok(SolverStats {
+            rhs_evaluations: 0,
+            accepted_steps: steps,
+            rejected_steps: 0,
+        })
+    }
+}
+
+/// The exact (first-order-hold) integrator.
+#[derive(Debug, Clone, Copy)]
+pub struct Exact;
+
 impl Integrator for Exact {
-    fn integrate(&self, model: &Model, input: &SampledInput, x0: &State, out: &mut dyn FnMut(usize, &State)) -> Result<SolverStats> {
-        FohDiscretisation::new(model, input.step_s)?.run(input, x0, out)
+    fn integrate(
+        &self,
+        model: &Model,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats> {
+        FohDiscretisation::from_model(model, input.step_s)?.run(input, x0, out)
     }
 }

@@ -10,7 +10,7 @@ mod rk4;
 use std::str::FromStr;
 
 pub use dopri5::Dopri5;
-pub use exact::{Exact, FohDiscretisation};
+pub use exact::{Exact, Foh, FohDiscretisation};
 pub use rk4::Rk4;
 
 use crate::error::{BusdynError, Result};
@@ -32,7 +32,13 @@ pub struct SolverStats {
 pub trait Integrator {
     /// Integrate from `x0` at t = 0 over every sample of `input`, calling `out(k, &x_k)` for each
     /// output sample k = 0, 1, …, every `input.len() − 1` steps (output step = input step).
-    fn integrate(&self, model: &Model, input: &SampledInput, x0: &State, out: &mut dyn FnMut(usize, &State)) -> Result<SolverStats>;
+    fn integrate(
+        &self,
+        model: &Model,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats>;
 }
 
 /// Which integrator to use.
@@ -69,7 +75,11 @@ impl FromStr for SolverKind {
             "rk4" => Ok(Self::Rk4),
             "dopri5" | "ode45" => Ok(Self::Dopri5),
             "exact" | "foh" => Ok(Self::Exact),
-            _ => Err(BusdynError::invalid("solver", s, "one of rk4, dopri5, exact")),
+            _ => Err(BusdynError::invalid(
+                "solver",
+                s,
+                "one of rk4, dopri5, exact",
+            )),
         }
     }
 }
@@ -95,14 +105,22 @@ pub struct SolverConfig {
 
 impl Default for SolverConfig {
     fn default() -> Self {
-        Self { kind: SolverKind::Exact, rk4_substeps: 1, rtol: 1e-8, atol: 1e-10 }
+        Self {
+            kind: SolverKind::Exact,
+            rk4_substeps: 1,
+            rtol: 1e-8,
+            atol: 1e-10,
+        }
     }
 }
 
 impl SolverConfig {
     /// The default settings for `kind`.
     pub fn of(kind: SolverKind) -> Self {
-        Self { kind, ..Self::default() }
+        Self {
+            kind,
+            ..Self::default()
+        }
     }
 
     /// Check the settings.
@@ -111,7 +129,11 @@ impl SolverConfig {
             return Err(BusdynError::invalid("rk4 substeps", 0, "at least 1"));
         }
         if !(self.rtol.is_finite() && self.rtol > 0.0 && self.rtol < 1.0) {
-            return Err(BusdynError::invalid("rtol", self.rtol, "a number in (0, 1)"));
+            return Err(BusdynError::invalid(
+                "rtol",
+                self.rtol,
+                "a number in (0, 1)",
+            ));
         }
         if !(self.atol.is_finite() && self.atol > 0.0) {
             return Err(BusdynError::invalid("atol", self.atol, "a positive number"));
@@ -120,14 +142,31 @@ impl SolverConfig {
     }
 
     /// Run the configured integrator.
-    pub fn integrate(&self, model: &Model, input: &SampledInput, x0: &State, out: &mut dyn FnMut(usize, &State)) -> Result<SolverStats> {
+    pub fn integrate(
+        &self,
+        model: &Model,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats> {
         self.validate()?;
         if input.len() < 2 {
-            return Err(BusdynError::invalid("number of time samples", input.len(), "at least 2"));
+            return Err(BusdynError::invalid(
+                "number of time samples",
+                input.len(),
+                "at least 2",
+            ));
         }
         match self.kind {
-            SolverKind::Rk4 => Rk4 { substeps: self.rk4_substeps }.integrate(model, input, x0, out),
-            SolverKind::Dopri5 => Dopri5 { rtol: self.rtol, atol: self.atol }.integrate(model, input, x0, out),
+            SolverKind::Rk4 => Rk4 {
+                substeps: self.rk4_substeps,
+            }
+            .integrate(model, input, x0, out),
+            SolverKind::Dopri5 => Dopri5 {
+                rtol: self.rtol,
+                atol: self.atol,
+            }
+            .integrate(model, input, x0, out),
             SolverKind::Exact => Exact.integrate(model, input, x0, out),
         }
     }

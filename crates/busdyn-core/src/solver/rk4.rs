@@ -13,7 +13,13 @@ pub struct Rk4 {
 }
 
 impl Integrator for Rk4 {
-    fn integrate(&self, model: &Model, input: &SampledInput, x0: &State, out: &mut dyn FnMut(usize, &State)) -> Result<SolverStats> {
+    fn integrate(
+        &self,
+        model: &Model,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats> {
         let n = input.len();
         let m = self.substeps.max(1);
         let h = input.step_s / m as f64;
@@ -36,6 +42,10 @@ impl Integrator for Rk4 {
             out(k + 1, &x);
         }
         let steps = (n as u64 - 1) * m as u64;
-        Ok(SolverStats { rhs_evaluations: 4 * steps, accepted_steps: steps, rejected_steps: 0 })
+        Ok(SolverStats {
+            rhs_evaluations: 4 * steps,
+            accepted_steps: steps,
+            rejected_steps: 0,
+        })
     }
 }
