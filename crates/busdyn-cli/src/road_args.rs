@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use busdyn_core::road::{self, Bump, Iso8608, MovingAverageBandPass, Profile, RoadClass};
+use busdyn_core::road::{self, Bump, Iso8608, MovingAverageBandPass, Profile, RoadClass, RoadSpec};
 use busdyn_core::{BusdynError, Result};
 use clap::Args;
 
@@ -58,6 +58,37 @@ impl RoadArgs {
             && self.bandpass.is_none()
     }
 
+    /// The synthetic recipe these options describe (ISO 8608 with optional bump and band-pass),
+    /// or `None` for a file road; sweeps rebuild it for seed and class axes.
+    pub fn synthetic_spec(&self) -> Result<Option<RoadSpec>> {
+        if self.road.is_some() {
+            return Ok(None);
+        }
+        if self.class.is_none() && self.gd_n0.is_none() {
+            // A bump or band-pass on top of the default road makes it a fixed profile.
+            let plain = self.bump_height.is_none() && self.bandpass.is_none();
+            return Ok(plain.then(RoadSpec::default_road));
+        }
+        let class = self.class.as_deref().map(str::parse::<RoadClass>).transpose()?;
+        let iso = self.iso()?;
+        let bump = self.bump_height.map(|h| Bump { height_m: h, length_m: self.bump_length, center_m: self.bump_at });
+        let bandpass = self.bandpass.as_deref().map(parse_bandpass).transpose()?;
+        Ok(Some(RoadSpec { iso, class, bump, bandpass, zero_start: false }))
+    }
+
+    fn iso(&self) -> Result<Iso8608> {
+        let gd = match (&self.class, self.gd_n0) {
+            (Some(c), _) => c.parse::<RoadClass>()?.gd_n0(),
+            (None, Some(g)) => g,
+            (None, None) => RoadClass::A.gd_n0(),
+        };
+        let mut iso = Iso8608::class(RoadClass::A, self.length, self.spacing, self.seed);
+        iso.gd_n0 = gd;
+        iso.waviness = self.waviness;
+        iso.n_max = iso.n_max.min(0.5 / self.spacing);
+        Ok(iso)
+    }
+
     /// Build the profile these options describe.
     pub fn build(&self) -> Result<Profile> {
         let mut p = if let Some(path) = &self.road {
@@ -68,16 +99,7 @@ impl RoadArgs {
             })?;
             road::profile_from_csv_str(&text, &path.display().to_string())?
         } else if self.class.is_some() || self.gd_n0.is_some() {
-            let gd = match (&self.class, self.gd_n0) {
-                (Some(c), _) => c.parse::<RoadClass>()?.gd_n0(),
-                (None, Some(g)) => g,
-                (None, None) => unreachable!("checked above"),
-            };
-            let mut iso = Iso8608::class(RoadClass::A, self.length, self.spacing, self.seed);
-            iso.gd_n0 = gd;
-            iso.waviness = self.waviness;
-            iso.n_max = iso.n_max.min(0.5 / self.spacing);
-            iso.generate()?
+            self.iso()?.generate()?
         } else {
             road::default_road().clone()
         };

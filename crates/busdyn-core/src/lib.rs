@@ -4,14 +4,18 @@
 //! [`model::Model`] and an [`excitation::SampledInput`]; a [`solver`] integrates them into a
 //! [`run::Response`]; [`metrics`] turn responses into comfort and road-load figures.
 
+pub mod assessment;
 pub mod error;
 pub mod excitation;
 pub mod metrics;
 pub mod model;
+pub mod paper;
 pub mod params;
 pub mod road;
 pub mod run;
+pub mod signal_csv;
 pub mod solver;
+pub mod sweep;
 
 pub use error::{BusdynError, Result};
 pub use params::BusParams;

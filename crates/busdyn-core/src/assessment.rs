@@ -1,0 +1,119 @@
+//! The metrics of one run (DESIGN.md §5), computed the same way for `simulate` and for every
+//! sweep case: the driver's ISO 2631-1 comfort figures, the paper's Table 3 statistics, and the
+//! road-load figures of each axle.
+
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::metrics::comfort::ComfortMetrics;
+use crate::metrics::road_load::{AxleLoadMetrics, spatial_damage_95};
+use crate::metrics::stats::SignalStats;
+use crate::metrics::weighting::Weighting;
+use crate::model::Model;
+use crate::params::G;
+use crate::run::{Response, RunConfig};
+
+/// Damage exponent n of the generalised fourth-power law used by default.
+pub const DAMAGE_EXPONENT: f64 = 4.0;
+
+/// Everything busdyn reports about one run.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunMetrics {
+    /// ISO 2631-1 comfort metrics of the driver's vertical acceleration (Wk, seat surface).
+    pub comfort: ComfortMetrics,
+    /// Table 3 statistics of the driver's vertical acceleration, m/s².
+    pub driver_acceleration: SignalStats,
+    /// Table 3 statistics of the front axle's vertical acceleration, m/s².
+    pub front_axle_acceleration: SignalStats,
+    /// Table 3 statistics of the rear axle's vertical acceleration, m/s².
+    pub rear_axle_acceleration: SignalStats,
+    /// Road-load figures of the front axle.
+    pub front_axle_load: AxleLoadMetrics,
+    /// Road-load figures of the rear axle.
+    pub rear_axle_load: AxleLoadMetrics,
+    /// 95th-percentile aggregate-force (spatial) damage factor of both axles, exponent n.
+    pub spatial_damage_95: f64,
+    /// Smallest driver–seat contact force m_d (g + z̈_d), N.
+    pub seat_contact_min_n: f64,
+    /// Fraction of samples with no driver–seat contact (force ≤ 0).
+    pub seat_contact_loss_fraction: f64,
+}
+
+impl RunMetrics {
+    /// Metrics from the time histories of a run sampled at `fs_hz`: driver and axle
+    /// accelerations (m/s²), tyre loads (N), for a vehicle at `speed_m_s`.
+    pub fn compute(model: &Model, run: &RunConfig, driver_acc: &[f64], axle_acc: [&[f64]; 2], tyre_load: [&[f64]; 2]) -> Result<Self> {
+        let fs = 1.0 / run.dt_s;
+        let comfort = ComfortMetrics::compute(driver_acc, fs, Weighting::Wk)?;
+        let st = model.static_loads;
+        let n = DAMAGE_EXPONENT;
+        let front_axle_load = AxleLoadMetrics::compute(tyre_load[0], st[0], n)?;
+        let rear_axle_load = AxleLoadMetrics::compute(tyre_load[1], st[1], n)?;
+        let delay = model.params.wheelbase() / run.speed_m_s();
+        let spatial = spatial_damage_95(tyre_load[0], st[0], tyre_load[1], st[1], run.dt_s, delay, n)?;
+        let m_d = model.params.m_d;
+        let mut min_contact = f64::INFINITY;
+        let mut lost = 0usize;
+        for &a in driver_acc {
+            let f = m_d * (G + a);
+            min_contact = min_contact.min(f);
+            if f <= 0.0 {
+                lost += 1;
+            }
+        }
+        Ok(Self {
+            comfort,
+            driver_acceleration: SignalStats::of(driver_acc)?,
+            front_axle_acceleration: SignalStats::of(axle_acc[0])?,
+            rear_axle_acceleration: SignalStats::of(axle_acc[1])?,
+            front_axle_load,
+            rear_axle_load,
+            spatial_damage_95: spatial,
+            seat_contact_min_n: min_contact,
+            seat_contact_loss_fraction: lost as f64 / driver_acc.len() as f64,
+        })
+    }
+
+    /// Metrics of a full [`Response`].
+    pub fn of_response(model: &Model, run: &RunConfig, r: &Response) -> Result<Self> {
+        use crate::model::dof;
+        Self::compute(
+            model,
+            run,
+            r.driver_acceleration(),
+            [&r.acceleration[dof::FRONT_AXLE], &r.acceleration[dof::REAR_AXLE]],
+            [&r.tyre_load_n[0], &r.tyre_load_n[1]],
+        )
+    }
+
+    /// Warnings a user must see: loss of tyre or seat contact (the linear model is then no
+    /// longer valid) and the ISO 2631-1 indicators that the basic method is not enough.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w = Vec::new();
+        for (name, a) in [("front", &self.front_axle_load), ("rear", &self.rear_axle_load)] {
+            if a.zero_load_fraction > 0.0 {
+                w.push(format!(
+                    "{name} tyre load reaches zero in {:.2} % of samples (min {:.0} N): the wheel leaves the road and the linear model is no longer valid",
+                    100.0 * a.zero_load_fraction,
+                    a.min_n
+                ));
+            }
+        }
+        if self.seat_contact_loss_fraction > 0.0 {
+            w.push(format!(
+                "driver-seat contact is lost in {:.2} % of samples (min force {:.1} N): the model's equations assume permanent contact",
+                100.0 * self.seat_contact_loss_fraction,
+                self.seat_contact_min_n
+            ));
+        }
+        if !self.comfort.basic_method_sufficient {
+            w.push(format!(
+                "ISO 2631-1 6.2/6.3: the basic (r.m.s.) method may underestimate this vibration (crest factor {:.2}, MTVV/a_w {:.2}, VDV/(a_w T^1/4) {:.2}); see MTVV and VDV",
+                self.comfort.crest_factor.unwrap_or(f64::NAN),
+                self.comfort.mtvv_ratio.unwrap_or(f64::NAN),
+                self.comfort.vdv_ratio.unwrap_or(f64::NAN)
+            ));
+        }
+        w
+    }
+}

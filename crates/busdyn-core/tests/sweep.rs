@@ -1,0 +1,101 @@
+//! Sweeps: the same numbers on any thread count, each case equal to a single `simulate` of
+//! its parameters, grid order, and clear errors for bad axes.
+
+use busdyn_core::assessment::RunMetrics;
+use busdyn_core::sweep::{Axis, RoadSource, SweepSpec, paper_axes, run_sweep};
+use busdyn_core::{BusParams, RunConfig, road, simulate};
+
+fn paper_spec() -> SweepSpec {
+    SweepSpec { params: BusParams::ik301(), road: RoadSource::default_road(), run: RunConfig::default(), axes: paper_axes(5).unwrap() }
+}
+
+#[test]
+fn results_are_identical_for_any_thread_count() {
+    let spec = paper_spec();
+    let one = run_sweep(&spec, 1, None).unwrap();
+    for threads in [2, 3, 8] {
+        let many = run_sweep(&spec, threads, None).unwrap();
+        assert_eq!(one.columns(), many.columns(), "{threads} threads");
+    }
+    assert_eq!(one.cases.len(), 25);
+}
+
+#[test]
+fn each_case_equals_a_single_simulation_of_its_parameters() {
+    let spec = paper_spec();
+    let res = run_sweep(&spec, 2, None).unwrap();
+    // Stiffness +50 %, damping -25 %: the grid puts stiffness first.
+    let case = res.at(&[4, 1]).unwrap();
+    let mut p = BusParams::ik301();
+    p.c_fa *= 1.5;
+    p.c_ra *= 1.5;
+    p.b_fa *= 0.75;
+    p.b_ra *= 0.75;
+    assert_eq!(case.params, p);
+    let sim = simulate(&p, road::default_road(), &RunConfig::default()).unwrap();
+    let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
+    assert_eq!(case.metrics.comfort.aw, m.comfort.aw);
+    assert_eq!(case.metrics.front_axle_load.dlc, m.front_axle_load.dlc);
+    assert_eq!(case.metrics.rear_axle_load.crest_factor, m.rear_axle_load.crest_factor);
+    // The paper's −25 % damping is 60 000 / 67 500 N s/m (its Table 2 misprints 80 000 / 90 000).
+    assert_eq!(res.at(&[2, 1]).unwrap().params.b_fa, 60_000.0);
+    assert_eq!(res.at(&[2, 1]).unwrap().params.b_ra, 67_500.0);
+}
+
+#[test]
+fn paper_trends_hold_on_the_default_road() {
+    // The paper (Tables 4, 6, 7): a_w and DLC rise with stiffness; CF falls with damping.
+    let res = run_sweep(&paper_spec(), 2, None).unwrap();
+    let aw = |i, j| res.at(&[i, j]).unwrap().metrics.comfort.aw;
+    for i in 0..4 {
+        assert!(aw(i + 1, 2) > aw(i, 2), "a_w must rise with stiffness");
+    }
+    let dlc_f = |i, j| res.at(&[i, j]).unwrap().metrics.front_axle_load.dlc;
+    assert!(dlc_f(4, 2) > dlc_f(0, 2));
+}
+
+#[test]
+fn seed_and_speed_axes_and_absolute_values() {
+    let spec = SweepSpec {
+        axes: vec![Axis::parse("seed=1,2").unwrap(), Axis::parse("speed_kmh=60,80").unwrap(), Axis::parse("c_fa=abs:300000,400000").unwrap()],
+        ..paper_spec()
+    };
+    let res = run_sweep(&spec, 2, None).unwrap();
+    assert_eq!(res.cases.len(), 8);
+    assert_eq!(res.cases[0].seed, Some(1));
+    assert_eq!(res.cases[7].seed, Some(2));
+    assert_eq!(res.cases[1].params.c_fa, 400_000.0);
+    assert_eq!(res.cases[2].speed_kmh, 80.0);
+    // Different seeds give different roads, hence different results.
+    assert_ne!(res.cases[0].metrics.comfort.aw, res.cases[4].metrics.comfort.aw);
+}
+
+#[test]
+fn bad_axes_and_threads_are_rejected_clearly() {
+    let e = Axis::parse("stifness=-50,50").unwrap_err().to_string();
+    assert!(e.contains("stifness") && e.contains("stiffness") && e.contains("c_fa"), "{e}");
+    let e = Axis::parse("damping=").unwrap_err().to_string();
+    assert!(e.contains("empty"), "{e}");
+    let e = Axis::parse("damping=-50:50:0").unwrap_err().to_string();
+    assert!(e.contains("COUNT = 0"), "{e}");
+    let e = Axis::parse("stiffness=-100,0").unwrap_err().to_string();
+    assert!(e.contains("-100") && e.contains("positive"), "{e}");
+    let e = Axis::parse("damping=scale:0,1").unwrap_err().to_string();
+    assert!(e.contains("positive scale"), "{e}");
+    assert!(Axis::parse("c_fa=abs:-5").is_ok(), "absolute values are checked when the case is built");
+    let spec = SweepSpec { axes: vec![Axis::parse("c_fa=abs:-5").unwrap()], ..paper_spec() };
+    let e = run_sweep(&spec, 1, None).unwrap_err().to_string();
+    assert!(e.contains("c_fa = -5") && e.contains("positive"), "{e}");
+    let e = run_sweep(&paper_spec(), 0, None).unwrap_err().to_string();
+    assert!(e.contains("threads") && e.contains("at least 1"), "{e}");
+    let fixed = SweepSpec { road: RoadSource::Fixed(road::default_road().clone()), axes: vec![Axis::parse("seed=1,2").unwrap()], ..paper_spec() };
+    assert!(run_sweep(&fixed, 1, None).unwrap_err().to_string().contains("synthetic road"));
+}
+
+#[test]
+fn grid_ranges_are_inclusive() {
+    let a = Axis::parse("stiffness=-50:50:5").unwrap();
+    assert_eq!(a.values, vec![-50.0, -25.0, 0.0, 25.0, 50.0]);
+    assert_eq!(paper_axes(3).unwrap()[1].values, vec![-50.0, 0.0, 50.0]);
+    assert!(paper_axes(1).is_err());
+}
