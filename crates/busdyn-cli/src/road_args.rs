@@ -20,28 +20,28 @@ pub struct RoadArgs {
     #[arg(long, value_name = "A-H")]
     pub class: Option<String>,
     /// Synthetic ISO 8608 road with this Gd(n0), m^3 (instead of --class).
-    #[arg(long, value_name = "M3", conflicts_with = "class")]
+    #[arg(long, value_name = "M3", conflicts_with = "class", allow_negative_numbers = true)]
     pub gd_n0: Option<f64>,
     /// Waviness w of the synthetic road.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
     pub waviness: f64,
     /// Seed of the synthetic road.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Length of the synthetic road, m.
-    #[arg(long, default_value_t = 250.0)]
+    #[arg(long, default_value_t = 250.0, allow_negative_numbers = true)]
     pub length: f64,
     /// Point spacing of the synthetic road, m.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
     pub spacing: f64,
     /// Add a cosine bump of this height, m (negative: a pothole).
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub bump_height: Option<f64>,
     /// Bump base length, m.
-    #[arg(long, value_name = "M", default_value_t = 8.0)]
+    #[arg(long, value_name = "M", default_value_t = 8.0, allow_negative_numbers = true)]
     pub bump_length: f64,
     /// Bump centre along the profile, m.
-    #[arg(long, value_name = "M", default_value_t = 80.0)]
+    #[arg(long, value_name = "M", default_value_t = 80.0, allow_negative_numbers = true)]
     pub bump_at: f64,
     /// Moving-average band-pass SHORT,LONG wavelengths in m (the paper: 0.74,44.44).
     #[arg(long, value_name = "SHORT,LONG")]

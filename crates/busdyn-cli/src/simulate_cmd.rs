@@ -36,13 +36,13 @@ impl ParamsArgs {
 #[derive(Args, Debug, Clone)]
 pub struct RunArgs {
     /// Forward speed, km/h.
-    #[arg(long, value_name = "KMH", default_value_t = 80.0)]
+    #[arg(long, value_name = "KMH", default_value_t = 80.0, allow_negative_numbers = true)]
     pub speed: f64,
     /// Duration, s.
-    #[arg(long, value_name = "S", default_value_t = 7.0)]
+    #[arg(long, value_name = "S", default_value_t = 7.0, allow_negative_numbers = true)]
     pub duration: f64,
     /// Output step, s (the road is sampled on the same grid).
-    #[arg(long, value_name = "S", default_value_t = 1e-3)]
+    #[arg(long, value_name = "S", default_value_t = 1e-3, allow_negative_numbers = true)]
     pub dt: f64,
     /// Integrator: exact (first-order-hold matrix exponential), rk4 or dopri5.
     #[arg(long, default_value = "exact")]
@@ -51,16 +51,16 @@ pub struct RunArgs {
     #[arg(long, default_value_t = 1)]
     pub substeps: u32,
     /// dopri5 relative tolerance.
-    #[arg(long, default_value_t = 1e-8)]
+    #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
     pub rtol: f64,
     /// dopri5 absolute tolerance.
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = 1e-10, allow_negative_numbers = true)]
     pub atol: f64,
     /// Initial state: zero (as in the paper) or equilibrium (at rest on the road at t = 0).
     #[arg(long, default_value = "zero")]
     pub initial: String,
     /// Front-wheel position on the profile at t = 0, m; default: rear wheel on the first point.
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub front_start: Option<f64>,
 }
 

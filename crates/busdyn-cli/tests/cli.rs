@@ -100,3 +100,79 @@ fn road_subcommand_writes_a_profile_that_simulate_reads_back() {
     let o = busdyn(&["simulate", "--road", road.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+#[test]
+fn sweep_prints_the_papers_tables_and_writes_rows_and_plots() {
+    let out = tmp("sweep.csv");
+    let plots = tmp("plots");
+    let o = busdyn(&["sweep", "--threads", "2", "--out", out.to_str().unwrap(), "--plot", plots.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    for needle in ["Table 4", "Table 6", "Table 7", "Fig. 9 grid", "Fig. 13b grid", "synthetic stand-in", "0.418"] {
+        assert!(s.contains(needle), "'{needle}' missing:\n{s}");
+    }
+    let csv = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(csv.lines().count(), 26);
+    assert!(csv.lines().next().unwrap().starts_with("case,stiffness_pct,damping_pct,c_fa_N_m,c_ra_N_m,b_fa_N_s_m,b_ra_N_s_m,aw_m_s2"), "{}", csv.lines().next().unwrap());
+    for stem in ["aw", "dlc_front", "dlc_rear", "cf_front", "cf_rear"] {
+        for ext in ["svg", "png"] {
+            let f = plots.join(format!("{stem}.{ext}"));
+            assert!(std::fs::metadata(&f).map(|m| m.len() > 1000).unwrap_or(false), "{}", f.display());
+        }
+    }
+}
+
+#[test]
+fn sweep_results_do_not_depend_on_the_thread_count() {
+    let a = tmp("t1.csv");
+    let b = tmp("t2.csv");
+    for (t, f) in [("1", &a), ("2", &b)] {
+        let o = busdyn(&["sweep", "--threads", t, "--vary", "stiffness=-50:50:3", "--vary", "speed_kmh=60,90", "--out", f.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+}
+
+#[test]
+fn bad_sweeps_are_reported() {
+    assert_fails(&["sweep", "--threads", "0"], &["--threads", "at least 1"]);
+    assert_fails(&["sweep", "--vary", "stifness=-50,50"], &["stifness", "stiffness", "c_fa", "speed_kmh"]);
+    assert_fails(&["sweep", "--vary", "damping=-50:50:0"], &["empty range"]);
+    assert_fails(&["sweep", "--vary", "stiffness=-120,0"], &["-120", "positive"]);
+    assert_fails(&["sweep", "--vary", "b_fa=abs:-1,1"], &["b_fa", "zero or a positive"]);
+    assert_fails(&["sweep", "--steps", "1"], &["--steps", "at least 2"]);
+}
+
+#[test]
+fn metrics_weights_a_column_of_a_record() {
+    let rec = tmp("record.csv");
+    let o = busdyn(&["simulate", "--out", rec.to_str().unwrap()]);
+    assert!(o.status.success());
+    let sim = stdout(&o);
+    let json = tmp("m.json");
+    let o = busdyn(&["metrics", rec.to_str().unwrap(), "--column", "acc_driver_m_s2", "--metrics-json", json.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    // The same a_w as simulate printed (the CSV holds round-trip floats), inferred fs 1000 Hz.
+    let aw_line = |t: &str| t.lines().find(|l| l.contains("a_w (time domain)")).unwrap().split_whitespace().nth(3).unwrap().to_string();
+    assert_eq!(aw_line(&s), aw_line(&sim));
+    assert!(s.contains("1000 Hz"), "{s}");
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(j["aw"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn bad_metric_inputs_are_reported() {
+    let rec = tmp("short.csv");
+    std::fs::write(&rec, "t_s,a\n0,1\n0.001,2\n").unwrap();
+    let r = rec.to_str().unwrap();
+    assert_fails(&["metrics", r, "--column", "b"], &["no column `b`", "t_s, a"]);
+    assert_fails(&["metrics", r, "--column", "a"], &["samples"]);
+    assert_fails(&["metrics", r, "--column", "a", "--weighting", "Wz"], &["Wz", "Wk"]);
+    let bad = tmp("bad.csv");
+    std::fs::write(&bad, "a\n1\nx\n").unwrap();
+    assert_fails(&["metrics", bad.to_str().unwrap(), "--column", "a", "--fs", "100"], &[":3:", "`x` is not a number"]);
+    let nofs = tmp("nofs.csv");
+    std::fs::write(&nofs, "a\n1\n2\n").unwrap();
+    assert_fails(&["metrics", nofs.to_str().unwrap(), "--column", "a"], &["--fs"]);
+}
