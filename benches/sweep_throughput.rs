@@ -6,10 +6,18 @@ use std::time::Duration;
 
 use busdyn_core::sweep::{RoadSource, SweepSpec, paper_axes, run_sweep};
 use busdyn_core::{BusParams, RunConfig};
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn spec(steps: usize) -> SweepSpec {
-    SweepSpec { params: BusParams::ik301(), road: RoadSource::default_road(), run: RunConfig::default(), axes: paper_axes(steps).unwrap() }
+    SweepSpec {
+        params: BusParams::ik301(),
+        road: RoadSource::default_road(),
+        run: RunConfig::default(),
+        axes: paper_axes(steps).unwrap(),
+    }
 }
 
 fn sweeps(c: &mut Criterion) {
@@ -18,10 +26,14 @@ fn sweeps(c: &mut Criterion) {
         let mut g = c.benchmark_group(format!("sweep_{label}"));
         g.throughput(Throughput::Elements((steps * steps) as u64));
         if steps > 10 {
-            g.sample_size(10).measurement_time(Duration::from_secs(60)).warm_up_time(Duration::from_secs(1));
+            g.sample_size(10)
+                .measurement_time(Duration::from_secs(60))
+                .warm_up_time(Duration::from_secs(1));
         }
         for threads in [1, 2] {
-            g.bench_function(format!("threads_{threads}"), |b| b.iter(|| black_box(run_sweep(&s, threads, None).unwrap())));
+            g.bench_function(format!("threads_{threads}"), |b| {
+                b.iter(|| black_box(run_sweep(&s, threads, None).unwrap()))
+            });
         }
         g.finish();
     }

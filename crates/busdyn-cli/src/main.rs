@@ -13,6 +13,12 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+// Runs and sweeps allocate and free megabytes of time histories; the system allocator hands
+// them back to the OS and page-faults them in again every run (~500 faults per nominal run),
+// mimalloc keeps them.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 /// Bus suspension vs ride comfort (ISO 2631-1), dynamic road loads and road damage.
 #[derive(Parser)]
 #[command(name = "busdyn", version, about, long_about = None)]

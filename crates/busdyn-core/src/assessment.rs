@@ -42,7 +42,13 @@ pub struct RunMetrics {
 impl RunMetrics {
     /// Metrics from the time histories of a run sampled at `fs_hz`: driver and axle
     /// accelerations (m/s²), tyre loads (N), for a vehicle at `speed_m_s`.
-    pub fn compute(model: &Model, run: &RunConfig, driver_acc: &[f64], axle_acc: [&[f64]; 2], tyre_load: [&[f64]; 2]) -> Result<Self> {
+    pub fn compute(
+        model: &Model,
+        run: &RunConfig,
+        driver_acc: &[f64],
+        axle_acc: [&[f64]; 2],
+        tyre_load: [&[f64]; 2],
+    ) -> Result<Self> {
         let fs = 1.0 / run.dt_s;
         let comfort = ComfortMetrics::compute(driver_acc, fs, Weighting::Wk)?;
         let st = model.static_loads;
@@ -50,7 +56,8 @@ impl RunMetrics {
         let front_axle_load = AxleLoadMetrics::compute(tyre_load[0], st[0], n)?;
         let rear_axle_load = AxleLoadMetrics::compute(tyre_load[1], st[1], n)?;
         let delay = model.params.wheelbase() / run.speed_m_s();
-        let spatial = spatial_damage_95(tyre_load[0], st[0], tyre_load[1], st[1], run.dt_s, delay, n)?;
+        let spatial =
+            spatial_damage_95(tyre_load[0], st[0], tyre_load[1], st[1], run.dt_s, delay, n)?;
         let m_d = model.params.m_d;
         let mut min_contact = f64::INFINITY;
         let mut lost = 0usize;
@@ -81,7 +88,10 @@ impl RunMetrics {
             model,
             run,
             r.driver_acceleration(),
-            [&r.acceleration[dof::FRONT_AXLE], &r.acceleration[dof::REAR_AXLE]],
+            [
+                &r.acceleration[dof::FRONT_AXLE],
+                &r.acceleration[dof::REAR_AXLE],
+            ],
             [&r.tyre_load_n[0], &r.tyre_load_n[1]],
         )
     }
@@ -90,7 +100,10 @@ impl RunMetrics {
     /// longer valid) and the ISO 2631-1 indicators that the basic method is not enough.
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
-        for (name, a) in [("front", &self.front_axle_load), ("rear", &self.rear_axle_load)] {
+        for (name, a) in [
+            ("front", &self.front_axle_load),
+            ("rear", &self.rear_axle_load),
+        ] {
             if a.zero_load_fraction > 0.0 {
                 w.push(format!(
                     "{name} tyre load reaches zero in {:.2} % of samples (min {:.0} N): the wheel leaves the road and the linear model is no longer valid",

@@ -103,17 +103,11 @@ impl WheelPath {
                 wheelbase_m: self.wheelbase_m,
             });
         }
-        let clamp = |x: f64| x.clamp(first, last);
+        let (mut front, mut rear) = (road.cursor(), road.cursor());
         let mut samples = Vec::with_capacity(n);
         for k in 0..n {
             let xf = s0 + self.speed_m_s * (k as f64 * step_s);
-            let zf = road
-                .elevation_at(clamp(xf))
-                .expect("clamped into the profile");
-            let zr = road
-                .elevation_at(clamp(xf - self.wheelbase_m))
-                .expect("clamped into the profile");
-            samples.push(Input::new(zf, zr));
+            samples.push(Input::new(front.at(xf), rear.at(xf - self.wheelbase_m)));
         }
         Ok(SampledInput { step_s, samples })
     }

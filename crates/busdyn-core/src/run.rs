@@ -195,23 +195,6 @@ pub struct Column<'a> {
 }
 
 impl Response {
-    fn with_capacity(n: usize) -> Self {
-        let v = || Vec::with_capacity(n);
-        Self {
-            t_s: v(),
-            road_m: [v(), v()],
-            road_rate_m_s: [v(), v()],
-            displacement: std::array::from_fn(|_| v()),
-            velocity: std::array::from_fn(|_| v()),
-            acceleration: std::array::from_fn(|_| v()),
-            tyre_load_n: [v(), v()],
-            tyre_deflection_m: [v(), v()],
-            suspension_deflection_m: [v(), v()],
-            suspension_force_n: [v(), v()],
-            contact_force_n: v(),
-        }
-    }
-
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.t_s.len()
@@ -293,34 +276,51 @@ impl Response {
         &self.acceleration[dof::DRIVER]
     }
 
-    fn push(&mut self, model: &Model, t: f64, x: &State, u: &Input, u_dot: &Input) {
+    /// Every output of a run from the states at the samples and the sampled input.
+    pub fn from_states(model: &Model, input: &SampledInput, states: &[State]) -> Self {
         let p = &model.params;
-        let acc = model.accelerations(x, u, u_dot);
-        let loads = model.tyre_loads(x, u, u_dot);
-        self.t_s.push(t);
-        for i in 0..2 {
-            self.road_m[i].push(u[i]);
-            self.road_rate_m_s[i].push(u_dot[i]);
-            self.tyre_load_n[i].push(loads[i]);
-        }
-        for j in 0..NQ {
-            self.displacement[j].push(x[j]);
-            self.velocity[j].push(x[NQ + j]);
-            self.acceleration[j].push(acc[j]);
-        }
-        let (z, th) = (x[dof::BODY], x[dof::PITCH]);
-        let (vz, vth) = (x[NQ + dof::BODY], x[NQ + dof::PITCH]);
+        let n = states.len();
+        let z = || vec![0.0; n];
+        let mut r = Self {
+            t_s: z(),
+            road_m: [z(), z()],
+            road_rate_m_s: [z(), z()],
+            displacement: std::array::from_fn(|_| z()),
+            velocity: std::array::from_fn(|_| z()),
+            acceleration: std::array::from_fn(|_| z()),
+            tyre_load_n: [z(), z()],
+            tyre_deflection_m: [z(), z()],
+            suspension_deflection_m: [z(), z()],
+            suspension_force_n: [z(), z()],
+            contact_force_n: z(),
+        };
         let axle = [dof::FRONT_AXLE, dof::REAR_AXLE];
         let arm = [p.a, -p.b];
         let (cs, bs) = ([p.c_fa, p.c_ra], [p.b_fa, p.b_ra]);
-        for i in 0..2 {
-            self.tyre_deflection_m[i].push(u[i] - x[axle[i]]);
-            let defl = z + arm[i] * th - x[axle[i]];
-            let rate = vz + arm[i] * vth - x[NQ + axle[i]];
-            self.suspension_deflection_m[i].push(defl);
-            self.suspension_force_n[i].push(cs[i] * defl + bs[i] * rate);
+        for (k, x) in states.iter().enumerate() {
+            let u = input.samples[k];
+            let ud = input.rate(k);
+            let acc = model.accelerations(x, &u, &ud);
+            let loads = model.tyre_loads(x, &u, &ud);
+            r.t_s[k] = k as f64 * input.step_s;
+            for j in 0..NQ {
+                r.displacement[j][k] = x[j];
+                r.velocity[j][k] = x[NQ + j];
+                r.acceleration[j][k] = acc[j];
+            }
+            for i in 0..2 {
+                r.road_m[i][k] = u[i];
+                r.road_rate_m_s[i][k] = ud[i];
+                r.tyre_load_n[i][k] = loads[i];
+                r.tyre_deflection_m[i][k] = u[i] - x[axle[i]];
+                let d = x[dof::BODY] + arm[i] * x[dof::PITCH] - x[axle[i]];
+                let dv = x[NQ + dof::BODY] + arm[i] * x[NQ + dof::PITCH] - x[NQ + axle[i]];
+                r.suspension_deflection_m[i][k] = d;
+                r.suspension_force_n[i][k] = cs[i] * d + bs[i] * dv;
+            }
+            r.contact_force_n[k] = p.m_d * (G + acc[dof::DRIVER]);
         }
-        self.contact_force_n.push(p.m_d * (G + acc[dof::DRIVER]));
+        r
     }
 }
 
@@ -343,12 +343,11 @@ pub fn simulate(params: &BusParams, road: &Profile, run: &RunConfig) -> Result<S
     let model = Model::new(params)?;
     let input = run.sample_input(road, params.wheelbase())?;
     let x0 = run.initial_state(&model, &input.samples[0])?;
-    let mut response = Response::with_capacity(input.len());
-    let solver_stats = run.solver.integrate(&model, &input, &x0, &mut |k, x| {
-        let u = input.samples[k];
-        let r = input.rate(k);
-        response.push(&model, k as f64 * input.step_s, x, &u, &r);
-    })?;
+    let mut states = Vec::with_capacity(input.len());
+    let solver_stats = run
+        .solver
+        .integrate(&model, &input, &x0, &mut |_, x| states.push(*x))?;
+    let response = Response::from_states(&model, &input, &states);
     if let Some(i) = response.displacement[dof::BODY]
         .iter()
         .position(|v| !v.is_finite())

@@ -352,3 +352,19 @@ fn wheel_path_samples_each_wheel_at_its_position_and_checks_coverage() {
     .unwrap_err();
     assert!(matches!(e, BusdynError::RoadTooShort { .. }));
 }
+
+#[test]
+fn cursor_reads_the_same_elevations_as_interpolation() {
+    let p = default_road();
+    let mut c = p.cursor();
+    let (a, b) = p.span();
+    // Forward walk with sub-spacing steps, then a jump back (binary-search fallback).
+    let xs: Vec<f64> = (0..20_000)
+        .map(|i| a + (b - a) * i as f64 / 19_999.0)
+        .chain([10.0, 10.001, 249.99])
+        .collect();
+    for x in xs {
+        let want = p.elevation_at(x).unwrap();
+        assert!((c.at(x) - want).abs() < 1e-15, "x = {x}");
+    }
+}

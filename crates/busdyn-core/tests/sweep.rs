@@ -6,7 +6,12 @@ use busdyn_core::sweep::{Axis, RoadSource, SweepSpec, paper_axes, run_sweep};
 use busdyn_core::{BusParams, RunConfig, road, simulate};
 
 fn paper_spec() -> SweepSpec {
-    SweepSpec { params: BusParams::ik301(), road: RoadSource::default_road(), run: RunConfig::default(), axes: paper_axes(5).unwrap() }
+    SweepSpec {
+        params: BusParams::ik301(),
+        road: RoadSource::default_road(),
+        run: RunConfig::default(),
+        axes: paper_axes(5).unwrap(),
+    }
 }
 
 #[test]
@@ -36,7 +41,10 @@ fn each_case_equals_a_single_simulation_of_its_parameters() {
     let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
     assert_eq!(case.metrics.comfort.aw, m.comfort.aw);
     assert_eq!(case.metrics.front_axle_load.dlc, m.front_axle_load.dlc);
-    assert_eq!(case.metrics.rear_axle_load.crest_factor, m.rear_axle_load.crest_factor);
+    assert_eq!(
+        case.metrics.rear_axle_load.crest_factor,
+        m.rear_axle_load.crest_factor
+    );
     // The paper's −25 % damping is 60 000 / 67 500 N s/m (its Table 2 misprints 80 000 / 90 000).
     assert_eq!(res.at(&[2, 1]).unwrap().params.b_fa, 60_000.0);
     assert_eq!(res.at(&[2, 1]).unwrap().params.b_ra, 67_500.0);
@@ -57,7 +65,11 @@ fn paper_trends_hold_on_the_default_road() {
 #[test]
 fn seed_and_speed_axes_and_absolute_values() {
     let spec = SweepSpec {
-        axes: vec![Axis::parse("seed=1,2").unwrap(), Axis::parse("speed_kmh=60,80").unwrap(), Axis::parse("c_fa=abs:300000,400000").unwrap()],
+        axes: vec![
+            Axis::parse("seed=1,2").unwrap(),
+            Axis::parse("speed_kmh=60,80").unwrap(),
+            Axis::parse("c_fa=abs:300000,400000").unwrap(),
+        ],
         ..paper_spec()
     };
     let res = run_sweep(&spec, 2, None).unwrap();
@@ -67,13 +79,19 @@ fn seed_and_speed_axes_and_absolute_values() {
     assert_eq!(res.cases[1].params.c_fa, 400_000.0);
     assert_eq!(res.cases[2].speed_kmh, 80.0);
     // Different seeds give different roads, hence different results.
-    assert_ne!(res.cases[0].metrics.comfort.aw, res.cases[4].metrics.comfort.aw);
+    assert_ne!(
+        res.cases[0].metrics.comfort.aw,
+        res.cases[4].metrics.comfort.aw
+    );
 }
 
 #[test]
 fn bad_axes_and_threads_are_rejected_clearly() {
     let e = Axis::parse("stifness=-50,50").unwrap_err().to_string();
-    assert!(e.contains("stifness") && e.contains("stiffness") && e.contains("c_fa"), "{e}");
+    assert!(
+        e.contains("stifness") && e.contains("stiffness") && e.contains("c_fa"),
+        "{e}"
+    );
     let e = Axis::parse("damping=").unwrap_err().to_string();
     assert!(e.contains("empty"), "{e}");
     let e = Axis::parse("damping=-50:50:0").unwrap_err().to_string();
@@ -82,14 +100,29 @@ fn bad_axes_and_threads_are_rejected_clearly() {
     assert!(e.contains("-100") && e.contains("positive"), "{e}");
     let e = Axis::parse("damping=scale:0,1").unwrap_err().to_string();
     assert!(e.contains("positive scale"), "{e}");
-    assert!(Axis::parse("c_fa=abs:-5").is_ok(), "absolute values are checked when the case is built");
-    let spec = SweepSpec { axes: vec![Axis::parse("c_fa=abs:-5").unwrap()], ..paper_spec() };
+    assert!(
+        Axis::parse("c_fa=abs:-5").is_ok(),
+        "absolute values are checked when the case is built"
+    );
+    let spec = SweepSpec {
+        axes: vec![Axis::parse("c_fa=abs:-5").unwrap()],
+        ..paper_spec()
+    };
     let e = run_sweep(&spec, 1, None).unwrap_err().to_string();
     assert!(e.contains("c_fa = -5") && e.contains("positive"), "{e}");
     let e = run_sweep(&paper_spec(), 0, None).unwrap_err().to_string();
     assert!(e.contains("threads") && e.contains("at least 1"), "{e}");
-    let fixed = SweepSpec { road: RoadSource::Fixed(road::default_road().clone()), axes: vec![Axis::parse("seed=1,2").unwrap()], ..paper_spec() };
-    assert!(run_sweep(&fixed, 1, None).unwrap_err().to_string().contains("synthetic road"));
+    let fixed = SweepSpec {
+        road: RoadSource::Fixed(road::default_road().clone()),
+        axes: vec![Axis::parse("seed=1,2").unwrap()],
+        ..paper_spec()
+    };
+    assert!(
+        run_sweep(&fixed, 1, None)
+            .unwrap_err()
+            .to_string()
+            .contains("synthetic road")
+    );
 }
 
 #[test]

@@ -10,11 +10,9 @@ mod profile;
 mod spec;
 
 pub use csv_io::{profile_from_csv_str, profile_to_csv_string};
-pub use default_road::{
-    DEFAULT_ROAD_CSV, DEFAULT_ROAD_LABEL, default_road, generate_default_road,
-};
+pub use default_road::{DEFAULT_ROAD_CSV, DEFAULT_ROAD_LABEL, default_road, generate_default_road};
 pub use features::Bump;
 pub use filter::{MovingAverageBandPass, moving_average};
 pub use iso8608::{Iso8608, RoadClass};
-pub use profile::Profile;
+pub use profile::{Profile, ProfileCursor};
 pub use spec::RoadSpec;

@@ -91,6 +91,14 @@ impl Profile {
         Some(self.elevation_m[i] + t * (self.elevation_m[i + 1] - self.elevation_m[i]))
     }
 
+    /// A cursor for reading the profile at non-decreasing distances in O(1) amortised time.
+    pub fn cursor(&self) -> ProfileCursor<'_> {
+        ProfileCursor {
+            profile: self,
+            i: 0,
+        }
+    }
+
     /// A copy with `f` applied to the in-plane track (and to each track of a two-track profile).
     pub fn map_tracks(&self, f: impl Fn(&[f64], &[f64]) -> Vec<f64>) -> Self {
         let tracks = self
@@ -142,4 +150,31 @@ fn check_axis(x: &[f64], z: &[f64], source: &str) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Reads a [`Profile`] at non-decreasing distances by walking forward from the last segment,
+/// which is what sampling a moving wheel needs (a binary search per sample costs ~10× more).
+#[derive(Debug, Clone)]
+pub struct ProfileCursor<'a> {
+    profile: &'a Profile,
+    i: usize,
+}
+
+impl ProfileCursor<'_> {
+    /// Elevation at `x` by linear interpolation (clamped to the profile's ends). Calls with a
+    /// smaller `x` than the previous one fall back to a binary search.
+    pub fn at(&mut self, x: f64) -> f64 {
+        let d = &self.profile.distance_m;
+        let z = &self.profile.elevation_m;
+        let last = d.len() - 2;
+        if x < d[self.i] {
+            self.i = d.partition_point(|&v| v <= x).saturating_sub(1).min(last);
+        }
+        while self.i < last && x > d[self.i + 1] {
+            self.i += 1;
+        }
+        let i = self.i;
+        let t = ((x - d[i]) / (d[i + 1] - d[i])).clamp(0.0, 1.0);
+        z[i] + t * (z[i + 1] - z[i])
+    }
 }

@@ -25,7 +25,11 @@ impl RoadSpec {
         Self {
             iso: Iso8608::class(RoadClass::A, 250.0, 0.05, 2021),
             class: Some(RoadClass::A),
-            bump: Some(Bump { height_m: 0.04, length_m: 8.0, center_m: 80.0 }),
+            bump: Some(Bump {
+                height_m: 0.04,
+                length_m: 8.0,
+                center_m: 80.0,
+            }),
             bandpass: Some(MovingAverageBandPass::PAPER),
             zero_start: true,
         }
@@ -54,4 +58,3 @@ impl RoadSpec {
         Ok(p)
     }
 }
-

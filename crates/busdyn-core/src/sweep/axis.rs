@@ -66,7 +66,11 @@ pub fn axis_names() -> Vec<String> {
 impl Axis {
     /// Number of values.
     pub fn len(&self) -> usize {
-        if self.target == Target::Class { self.classes.len() } else { self.values.len() }
+        if self.target == Target::Class {
+            self.classes.len()
+        } else {
+            self.values.len()
+        }
     }
 
     /// True if the axis has no values.
@@ -89,7 +93,11 @@ impl Axis {
     /// plain values, `class` takes letters (`A,B,C`).
     pub fn parse(spec: &str) -> Result<Self> {
         let (name, rest) = spec.split_once('=').ok_or_else(|| {
-            BusdynError::invalid("sweep axis", spec, "NAME=VALUES, e.g. stiffness=-50,-25,0,25,50 or c_fa=abs:300000:400000:5")
+            BusdynError::invalid(
+                "sweep axis",
+                spec,
+                "NAME=VALUES, e.g. stiffness=-50,-25,0,25,50 or c_fa=abs:300000:400000:5",
+            )
         })?;
         let name = name.trim();
         let target = if let Some((_, members)) = GROUPS.iter().find(|(g, _)| *g == name) {
@@ -101,14 +109,30 @@ impl Axis {
                 "speed_kmh" | "speed" => Target::Speed,
                 "seed" => Target::Seed,
                 "class" => Target::Class,
-                _ => return Err(BusdynError::invalid("sweep axis name", name, format!("one of {}", axis_names().join(", ")))),
+                _ => {
+                    return Err(BusdynError::invalid(
+                        "sweep axis name",
+                        name,
+                        format!("one of {}", axis_names().join(", ")),
+                    ));
+                }
             }
         };
         let rest = rest.trim();
-        let mut axis = Self { name: name.to_string(), target: target.clone(), mode: ValueMode::Absolute, values: vec![], classes: vec![] };
+        let mut axis = Self {
+            name: name.to_string(),
+            target: target.clone(),
+            mode: ValueMode::Absolute,
+            values: vec![],
+            classes: vec![],
+        };
         match target {
             Target::Class => {
-                axis.classes = rest.split(',').filter(|s| !s.trim().is_empty()).map(str::parse).collect::<Result<_>>()?;
+                axis.classes = rest
+                    .split(',')
+                    .filter(|s| !s.trim().is_empty())
+                    .map(str::parse)
+                    .collect::<Result<_>>()?;
             }
             Target::Params(_) => {
                 let (mode, body) = if let Some(b) = rest.strip_prefix("pct:") {
@@ -131,7 +155,11 @@ impl Axis {
 
     fn check_values(&self) -> Result<()> {
         if self.is_empty() {
-            return Err(BusdynError::invalid(format!("sweep axis {}", self.name), "no values", "at least one value"));
+            return Err(BusdynError::invalid(
+                format!("sweep axis {}", self.name),
+                "no values",
+                "at least one value",
+            ));
         }
         for &v in &self.values {
             let ok = match (&self.target, self.mode) {
@@ -146,11 +174,17 @@ impl Axis {
                 let allowed = match (&self.target, self.mode) {
                     (Target::Speed, _) => "speeds in (0, 400] km/h",
                     (Target::Seed, _) => "non-negative whole numbers",
-                    (_, ValueMode::Percent) => "changes above -100 % (a parameter must stay positive)",
+                    (_, ValueMode::Percent) => {
+                        "changes above -100 % (a parameter must stay positive)"
+                    }
                     (_, ValueMode::Scale) => "positive scale factors",
                     _ => "finite numbers",
                 };
-                return Err(BusdynError::invalid(format!("sweep axis {} value", self.name), v, allowed));
+                return Err(BusdynError::invalid(
+                    format!("sweep axis {} value", self.name),
+                    v,
+                    allowed,
+                ));
             }
         }
         Ok(())
@@ -189,7 +223,11 @@ impl Axis {
 
 fn parse_numbers(name: &str, body: &str) -> Result<Vec<f64>> {
     let bad = |what: &str| {
-        BusdynError::invalid(format!("sweep axis {name} values"), body, format!("{what}; a comma list like -50,0,50 or a range START:STOP:COUNT like -50:50:5"))
+        BusdynError::invalid(
+            format!("sweep axis {name} values"),
+            body,
+            format!("{what}; a comma list like -50,0,50 or a range START:STOP:COUNT like -50:50:5"),
+        )
     };
     let body = body.trim();
     if body.is_empty() {
@@ -202,7 +240,9 @@ fn parse_numbers(name: &str, body: &str) -> Result<Vec<f64>> {
         }
         let start: f64 = parts[0].parse().map_err(|_| bad("not a number"))?;
         let stop: f64 = parts[1].parse().map_err(|_| bad("not a number"))?;
-        let count: usize = parts[2].parse().map_err(|_| bad("COUNT must be a whole number"))?;
+        let count: usize = parts[2]
+            .parse()
+            .map_err(|_| bad("COUNT must be a whole number"))?;
         if count == 0 {
             return Err(bad("empty range (COUNT = 0)"));
         }
@@ -212,7 +252,15 @@ fn parse_numbers(name: &str, body: &str) -> Result<Vec<f64>> {
         if count == 1 {
             return Ok(vec![start]);
         }
-        return Ok((0..count).map(|i| start + (stop - start) * i as f64 / (count - 1) as f64).collect());
+        return Ok((0..count)
+            .map(|i| start + (stop - start) * i as f64 / (count - 1) as f64)
+            .collect());
     }
-    body.split(',').map(|s| s.trim().parse::<f64>().map_err(|_| bad(&format!("`{}` is not a number", s.trim())))).collect()
+    body.split(',')
+        .map(|s| {
+            s.trim()
+                .parse::<f64>()
+                .map_err(|_| bad(&format!("`{}` is not a number", s.trim())))
+        })
+        .collect()
 }

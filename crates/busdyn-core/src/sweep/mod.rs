@@ -10,8 +10,8 @@ mod road_source;
 use rayon::prelude::*;
 use serde::Serialize;
 
-pub use axis::{Axis, GROUPS, Target, ValueMode, axis_names};
 pub use crate::road::RoadSpec;
+pub use axis::{Axis, GROUPS, Target, ValueMode, axis_names};
 pub use road_source::RoadSource;
 
 use crate::assessment::RunMetrics;
@@ -39,10 +39,19 @@ pub struct SweepSpec {
 /// damping (b_fa, b_ra together) at `steps` values from −50 % to +50 % (5 steps: the paper's).
 pub fn paper_axes(steps: usize) -> Result<Vec<Axis>> {
     if steps < 2 {
-        return Err(BusdynError::invalid("--steps", steps, "at least 2 (5 gives the paper's -50, -25, 0, +25, +50 %)"));
+        return Err(BusdynError::invalid(
+            "--steps",
+            steps,
+            "at least 2 (5 gives the paper's -50, -25, 0, +25, +50 %)",
+        ));
     }
-    let v: Vec<f64> = (0..steps).map(|i| -50.0 + 100.0 * i as f64 / (steps - 1) as f64).collect();
-    Ok(vec![Axis::percent("stiffness", &v)?, Axis::percent("damping", &v)?])
+    let v: Vec<f64> = (0..steps)
+        .map(|i| -50.0 + 100.0 * i as f64 / (steps - 1) as f64)
+        .collect();
+    Ok(vec![
+        Axis::percent("stiffness", &v)?,
+        Axis::percent("damping", &v)?,
+    ])
 }
 
 /// One case of a sweep: where it sits in the grid, what it ran and what it gave.
@@ -86,11 +95,17 @@ impl SweepResult {
     /// Every result column in table order: case index, axis values, the varied parameters'
     /// absolute values, then the metrics with unit-bearing names.
     pub fn columns(&self) -> Vec<(String, ColumnData)> {
-        let num = |f: &dyn Fn(&CaseResult) -> f64| ColumnData::Number(self.cases.iter().map(f).collect());
+        let num =
+            |f: &dyn Fn(&CaseResult) -> f64| ColumnData::Number(self.cases.iter().map(f).collect());
         let mut cols = vec![("case".to_string(), num(&|c| c.index as f64))];
         for (j, a) in self.axes.iter().enumerate() {
             let col = if a.target == Target::Class {
-                ColumnData::Text(self.cases.iter().map(|c| a.classes[c.coords[j]].to_string()).collect())
+                ColumnData::Text(
+                    self.cases
+                        .iter()
+                        .map(|c| a.classes[c.coords[j]].to_string())
+                        .collect(),
+                )
             } else {
                 num(&|c| a.values[c.coords[j]])
             };
@@ -107,30 +122,77 @@ impl SweepResult {
             }
         }
         for n in varied {
-            let unit = crate::params::param_info(n).map_or("", |p| p.unit).replace(' ', "_").replace('/', "_").replace('^', "");
-            cols.push((format!("{n}_{unit}"), num(&|c| c.params.get(n).expect("known"))));
+            let unit = crate::params::param_info(n)
+                .map_or("", |p| p.unit)
+                .replace(' ', "_")
+                .replace('/', "_")
+                .replace('^', "");
+            cols.push((
+                format!("{n}_{unit}"),
+                num(&|c| c.params.get(n).expect("known")),
+            ));
         }
-        let m = |f: fn(&RunMetrics) -> f64| ColumnData::Number(self.cases.iter().map(|c| f(&c.metrics)).collect());
+        let m = |f: fn(&RunMetrics) -> f64| {
+            ColumnData::Number(self.cases.iter().map(|c| f(&c.metrics)).collect())
+        };
         cols.extend([
             ("aw_m_s2".to_string(), m(|r| r.comfort.aw)),
             ("aw_freq_m_s2".to_string(), m(|r| r.comfort.aw_freq)),
-            ("comfort".to_string(), ColumnData::Text(self.cases.iter().map(|c| c.metrics.comfort.comfort_label.to_string()).collect())),
+            (
+                "comfort".to_string(),
+                ColumnData::Text(
+                    self.cases
+                        .iter()
+                        .map(|c| c.metrics.comfort.comfort_label.to_string())
+                        .collect(),
+                ),
+            ),
             ("vdv_m_s175".to_string(), m(|r| r.comfort.vdv)),
             ("mtvv_m_s2".to_string(), m(|r| r.comfort.mtvv)),
-            ("crest_factor_aw".to_string(), m(|r| r.comfort.crest_factor.unwrap_or(f64::NAN))),
+            (
+                "crest_factor_aw".to_string(),
+                m(|r| r.comfort.crest_factor.unwrap_or(f64::NAN)),
+            ),
             ("dlc_front".to_string(), m(|r| r.front_axle_load.dlc)),
             ("dlc_rear".to_string(), m(|r| r.rear_axle_load.dlc)),
-            ("cf_front".to_string(), m(|r| r.front_axle_load.crest_factor)),
+            (
+                "cf_front".to_string(),
+                m(|r| r.front_axle_load.crest_factor),
+            ),
             ("cf_rear".to_string(), m(|r| r.rear_axle_load.crest_factor)),
-            ("eisenmann_front".to_string(), m(|r| r.front_axle_load.eisenmann)),
-            ("eisenmann_rear".to_string(), m(|r| r.rear_axle_load.eisenmann)),
-            ("damage4_front".to_string(), m(|r| r.front_axle_load.power_mean_factor)),
-            ("damage4_rear".to_string(), m(|r| r.rear_axle_load.power_mean_factor)),
+            (
+                "eisenmann_front".to_string(),
+                m(|r| r.front_axle_load.eisenmann),
+            ),
+            (
+                "eisenmann_rear".to_string(),
+                m(|r| r.rear_axle_load.eisenmann),
+            ),
+            (
+                "damage4_front".to_string(),
+                m(|r| r.front_axle_load.power_mean_factor),
+            ),
+            (
+                "damage4_rear".to_string(),
+                m(|r| r.rear_axle_load.power_mean_factor),
+            ),
             ("spatial_damage95".to_string(), m(|r| r.spatial_damage_95)),
-            ("zero_load_fraction_front".to_string(), m(|r| r.front_axle_load.zero_load_fraction)),
-            ("zero_load_fraction_rear".to_string(), m(|r| r.rear_axle_load.zero_load_fraction)),
-            ("seat_contact_min_n".to_string(), m(|r| r.seat_contact_min_n)),
-            ("driver_acc_rms_m_s2".to_string(), m(|r| r.driver_acceleration.rms)),
+            (
+                "zero_load_fraction_front".to_string(),
+                m(|r| r.front_axle_load.zero_load_fraction),
+            ),
+            (
+                "zero_load_fraction_rear".to_string(),
+                m(|r| r.rear_axle_load.zero_load_fraction),
+            ),
+            (
+                "seat_contact_min_n".to_string(),
+                m(|r| r.seat_contact_min_n),
+            ),
+            (
+                "driver_acc_rms_m_s2".to_string(),
+                m(|r| r.driver_acceleration.rms),
+            ),
         ]);
         cols
     }
@@ -157,12 +219,20 @@ struct Case {
 }
 
 /// Run the sweep on a pool of exactly `threads` workers, calling `progress()` after each case.
-pub fn run_sweep(spec: &SweepSpec, threads: usize, progress: Option<&(dyn Fn() + Sync)>) -> Result<SweepResult> {
+pub fn run_sweep(
+    spec: &SweepSpec,
+    threads: usize,
+    progress: Option<&(dyn Fn() + Sync)>,
+) -> Result<SweepResult> {
     if threads == 0 {
         return Err(BusdynError::invalid("threads", 0, "at least 1"));
     }
     if spec.axes.is_empty() {
-        return Err(BusdynError::invalid("sweep axes", "none", "at least one axis"));
+        return Err(BusdynError::invalid(
+            "sweep axes",
+            "none",
+            "at least one axis",
+        ));
     }
     spec.run.validate()?;
     spec.params.validate()?;
@@ -170,15 +240,26 @@ pub fn run_sweep(spec: &SweepSpec, threads: usize, progress: Option<&(dyn Fn() +
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .map_err(|e| BusdynError::invalid("threads", threads, format!("a pool that can be started ({e})")))?;
+        .map_err(|e| {
+            BusdynError::invalid(
+                "threads",
+                threads,
+                format!("a pool that can be started ({e})"),
+            )
+        })?;
     // Geometry, speed and road fixed across the grid: sample the wheel inputs once.
-    let shared_input = if varies_input(&spec.axes) { None } else { Some(spec.run.sample_input(&roads[0], spec.params.wheelbase())?) };
+    let shared_input = if varies_input(&spec.axes) {
+        None
+    } else {
+        Some(spec.run.sample_input(&roads[0], spec.params.wheelbase())?)
+    };
     let results: Vec<Result<CaseResult>> = pool.install(|| {
         cases
             .par_iter()
             .enumerate()
             .map(|(index, case)| {
-                let r = evaluate(case, &roads[case.road], shared_input.as_ref()).map_err(|e| describe_case(spec, case, e));
+                let r = evaluate(case, &roads[case.road], shared_input.as_ref())
+                    .map_err(|e| describe_case(spec, case, e));
                 if let Some(p) = progress {
                     p();
                 }
@@ -195,7 +276,10 @@ pub fn run_sweep(spec: &SweepSpec, threads: usize, progress: Option<&(dyn Fn() +
             .collect()
     });
     let cases = results.into_iter().collect::<Result<Vec<_>>>()?;
-    Ok(SweepResult { axes: spec.axes.clone(), cases })
+    Ok(SweepResult {
+        axes: spec.axes.clone(),
+        cases,
+    })
 }
 
 fn varies_input(axes: &[Axis]) -> bool {
@@ -232,7 +316,13 @@ fn evaluate(case: &Case, road: &Profile, shared: Option<&SampledInput>) -> Resul
         load[0].push(z[0]);
         load[1].push(z[1]);
     })?;
-    RunMetrics::compute(&model, &case.run, &driver, [&axle[0], &axle[1]], [&load[0], &load[1]])
+    RunMetrics::compute(
+        &model,
+        &case.run,
+        &driver,
+        [&axle[0], &axle[1]],
+        [&load[0], &load[1]],
+    )
 }
 
 fn describe_case(spec: &SweepSpec, case: &Case, e: BusdynError) -> BusdynError {
@@ -240,18 +330,42 @@ fn describe_case(spec: &SweepSpec, case: &Case, e: BusdynError) -> BusdynError {
         .axes
         .iter()
         .zip(&case.coords)
-        .map(|(a, &i)| if a.target == Target::Class { format!("{} = {}", a.name, a.classes[i]) } else { format!("{} = {}", a.column_name(), a.values[i]) })
+        .map(|(a, &i)| {
+            if a.target == Target::Class {
+                format!("{} = {}", a.name, a.classes[i])
+            } else {
+                format!("{} = {}", a.column_name(), a.values[i])
+            }
+        })
         .collect();
-    BusdynError::invalid(format!("sweep case {}", coords.join(", ")), e.to_string(), "a case that runs")
+    BusdynError::invalid(
+        format!("sweep case {}", coords.join(", ")),
+        e.to_string(),
+        "a case that runs",
+    )
 }
 
 /// Expand the grid into cases and build the distinct roads they need.
 fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
     let dims: Vec<usize> = spec.axes.iter().map(Axis::len).collect();
-    let total: usize = dims.iter().try_fold(1usize, |acc, &d| acc.checked_mul(d)).filter(|&t| t <= 10_000_000).ok_or_else(|| {
-        BusdynError::invalid("sweep grid size", dims.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" x "), "at most 10^7 cases")
-    })?;
-    let road_axes = spec.axes.iter().any(|a| matches!(a.target, Target::Seed | Target::Class));
+    let total: usize = dims
+        .iter()
+        .try_fold(1usize, |acc, &d| acc.checked_mul(d))
+        .filter(|&t| t <= 10_000_000)
+        .ok_or_else(|| {
+            BusdynError::invalid(
+                "sweep grid size",
+                dims.iter()
+                    .map(|d| d.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" x "),
+                "at most 10^7 cases",
+            )
+        })?;
+    let road_axes = spec
+        .axes
+        .iter()
+        .any(|a| matches!(a.target, Target::Seed | Target::Class));
     if road_axes && matches!(spec.road, RoadSource::Fixed(_)) {
         return Err(BusdynError::invalid(
             "sweep axis seed/class",
@@ -281,7 +395,14 @@ fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
             }
         }
         let case_err = |e: BusdynError| {
-            let c = Case { coords: coords.clone(), params, run, road: 0, seed, class };
+            let c = Case {
+                coords: coords.clone(),
+                params,
+                run,
+                road: 0,
+                seed,
+                class,
+            };
             describe_case(spec, &c, e)
         };
         params.validate().map_err(case_err)?;
@@ -298,7 +419,14 @@ fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
             RoadSource::Synthetic(s) => (Some(seed.unwrap_or(s.iso.seed)), class.or(s.class)),
             RoadSource::Fixed(_) => (None, None),
         };
-        cases.push(Case { coords, params, run, road, seed, class });
+        cases.push(Case {
+            coords,
+            params,
+            run,
+            road,
+            seed,
+            class,
+        });
     }
     Ok((cases, roads))
 }

@@ -24,7 +24,11 @@ impl RoadSource {
     pub fn build(&self, seed: Option<u64>, class: Option<RoadClass>) -> Result<Profile> {
         match self {
             Self::Fixed(p) => Ok(p.clone()),
-            Self::Synthetic(s) if seed.is_none() && class.is_none() && *s == RoadSpec::default_road() => Ok(default_road().clone()),
+            Self::Synthetic(s)
+                if seed.is_none() && class.is_none() && *s == RoadSpec::default_road() =>
+            {
+                Ok(default_road().clone())
+            }
             Self::Synthetic(s) => s.build(seed, class),
         }
     }

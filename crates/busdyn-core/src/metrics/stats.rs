@@ -1,0 +1,88 @@
+//! Descriptive statistics of a sampled signal (the paper's Table 3) and a percentile that
+//! matches numpy's default.
+
+use serde::Serialize;
+
+use super::validate;
+use crate::error::{BusdynError, Result};
+
+/// The statistics the paper's Table 3 reports for a time history, in the signal's own unit
+/// (e.g. m/s² for an acceleration, N for a tyre load).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SignalStats {
+    /// Largest sample.
+    pub max: f64,
+    /// Smallest sample.
+    pub min: f64,
+    /// Arithmetic mean.
+    pub mean: f64,
+    /// Dispersion as the paper uses the word: the population variance Σ(x − mean)²/N (unit²).
+    pub dispersion: f64,
+    /// Population standard deviation, √dispersion.
+    pub std: f64,
+    /// Root mean square √(Σx²/N) (includes the mean, unlike `std`).
+    pub rms: f64,
+}
+
+impl SignalStats {
+    /// Statistics of `x`. Errors if `x` is empty or holds a non-finite sample (index reported).
+    pub fn of(x: &[f64]) -> Result<Self> {
+        validate::signal("signal statistics", x, 1, "one value at least")?;
+        let n = x.len() as f64;
+        let (mut max, mut min, mut sum) = (f64::NEG_INFINITY, f64::INFINITY, 0.0);
+        for &v in x {
+            max = max.max(v);
+            min = min.min(v);
+            sum += v;
+        }
+        // Two passes: the variance from Σ(x − mean)² does not cancel catastrophically when the
+        // mean is large against the spread (tyre loads: 64 kN ± 5 kN). The second pass also
+        // corrects the mean for the rounding of Σx (so a constant signal has exactly zero spread).
+        let rough = sum / n;
+        let (mut dev, mut sq_dev, mut sq) = (0.0, 0.0, 0.0);
+        for &v in x {
+            let d = v - rough;
+            dev += d;
+            sq_dev += d * d;
+            sq += v * v;
+        }
+        let mean = rough + dev / n;
+        let dispersion = ((sq_dev - dev * dev / n) / n).max(0.0);
+        Ok(Self {
+            max,
+            min,
+            mean,
+            dispersion,
+            std: dispersion.sqrt(),
+            rms: (sq / n).sqrt(),
+        })
+    }
+}
+
+/// Root mean square √(Σx²/N) of `x`. Errors if `x` is empty or holds a non-finite sample.
+pub fn rms(x: &[f64]) -> Result<f64> {
+    validate::signal("r.m.s.", x, 1, "one value at least")?;
+    Ok((x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt())
+}
+
+/// The `q`-th percentile (0 ≤ q ≤ 100) of `x` with linear interpolation between order
+/// statistics — numpy's default (`method='linear'`): with the values sorted, v[(N − 1)·q/100]
+/// interpolated between its two neighbours. Errors for an empty `x`, a non-finite value or a
+/// `q` outside 0–100. Runs in O(N) (selection, not a full sort).
+pub fn percentile(x: &[f64], q: f64) -> Result<f64> {
+    validate::signal("percentile", x, 1, "one value at least")?;
+    if !(0.0..=100.0).contains(&q) {
+        return Err(BusdynError::invalid("percentile q", q, "0 to 100"));
+    }
+    let mut v = x.to_vec();
+    let h = (v.len() - 1) as f64 * q / 100.0;
+    let lo = (h.floor() as usize).min(v.len() - 1);
+    let frac = h - lo as f64;
+    let (_, &mut lo_val, upper) = v.select_nth_unstable_by(lo, f64::total_cmp);
+    if frac == 0.0 || upper.is_empty() {
+        return Ok(lo_val);
+    }
+    // The next order statistic is the smallest value above the selected one.
+    let hi_val = upper.iter().copied().fold(f64::INFINITY, f64::min);
+    Ok(lo_val + frac * (hi_val - lo_val))
+}
