@@ -4,7 +4,10 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use busdyn_core::paper;
-use busdyn_core::sweep::{Axis, ColumnData, RoadSource, RoadSpec, SweepResult, SweepSpec, ValueMode, paper_axes, run_sweep};
+use busdyn_core::sweep::{
+    Axis, ColumnData, RoadSource, RoadSpec, SweepResult, SweepSpec, ValueMode, paper_axes,
+    run_sweep,
+};
 use busdyn_core::{BusdynError, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -61,17 +64,34 @@ pub fn run(a: &SweepArgs) -> Result<()> {
             None => RoadSource::Fixed(p),
         }
     };
-    let axes = if a.vary.is_empty() { paper_axes(a.steps)? } else { a.vary.iter().map(|s| Axis::parse(s)).collect::<Result<Vec<_>>>()? };
-    if let Some(dir) = &a.plot {
-        if !dir.is_dir() {
-            std::fs::create_dir_all(dir).map_err(|e| BusdynError::Io { action: "write".into(), file: dir.display().to_string(), message: e.to_string() })?;
-        }
+    let axes = if a.vary.is_empty() {
+        paper_axes(a.steps)?
+    } else {
+        a.vary
+            .iter()
+            .map(|s| Axis::parse(s))
+            .collect::<Result<Vec<_>>>()?
+    };
+    if let Some(dir) = a.plot.as_ref().filter(|d| !d.is_dir()) {
+        std::fs::create_dir_all(dir).map_err(|e| BusdynError::Io {
+            action: "write".into(),
+            file: dir.display().to_string(),
+            message: e.to_string(),
+        })?;
     }
-    let spec = SweepSpec { params, road, run: a.run.config()?, axes };
+    let spec = SweepSpec {
+        params,
+        road,
+        run: a.run.config()?,
+        axes,
+    };
     let total: usize = spec.axes.iter().map(Axis::len).product();
     let bar = if std::io::stderr().is_terminal() && total > 1 {
         let b = ProgressBar::new(total as u64);
-        b.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} cases {per_sec} eta {eta}").expect("valid template"));
+        b.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} cases {per_sec} eta {eta}")
+                .expect("valid template"),
+        );
         Some(b)
     } else {
         None
@@ -87,10 +107,16 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    println!("busdyn sweep: {total} cases on {threads} thread(s) in {secs:.3} s ({:.0} runs/s)", total as f64 / secs);
+    println!(
+        "busdyn sweep: {total} cases on {threads} thread(s) in {secs:.3} s ({:.0} runs/s)",
+        total as f64 / secs
+    );
     println!("road: {road_label}");
     let r = &spec.run;
-    println!("run: {} km/h, {} s, dt {} s, solver {}", r.speed_kmh, r.duration_s, r.dt_s, r.solver.kind);
+    println!(
+        "run: {} km/h, {} s, dt {} s, solver {}",
+        r.speed_kmh, r.duration_s, r.dt_s, r.solver.kind
+    );
     println!();
     match paper_grid(&result) {
         Some(g) => print_paper_study(&g),
@@ -118,7 +144,12 @@ pub struct PaperGrid<'a> {
 
 impl PaperGrid<'_> {
     /// Value of `f` at stiffness index i and damping index j.
-    pub fn value(&self, i: usize, j: usize, f: fn(&busdyn_core::assessment::RunMetrics) -> f64) -> f64 {
+    pub fn value(
+        &self,
+        i: usize,
+        j: usize,
+        f: fn(&busdyn_core::assessment::RunMetrics) -> f64,
+    ) -> f64 {
         f(&self.result.at(&[i, j]).expect("in grid").metrics)
     }
 }
@@ -126,8 +157,17 @@ impl PaperGrid<'_> {
 /// The result as the paper's grid, if its axes are stiffness then damping in per cent.
 pub fn paper_grid(r: &SweepResult) -> Option<PaperGrid<'_>> {
     match r.axes.as_slice() {
-        [s, d] if s.name == "stiffness" && d.name == "damping" && s.mode == ValueMode::Percent && d.mode == ValueMode::Percent => {
-            Some(PaperGrid { result: r, stiffness: &s.values, damping: &d.values })
+        [s, d]
+            if s.name == "stiffness"
+                && d.name == "damping"
+                && s.mode == ValueMode::Percent
+                && d.mode == ValueMode::Percent =>
+        {
+            Some(PaperGrid {
+                result: r,
+                stiffness: &s.values,
+                damping: &d.values,
+            })
         }
         _ => None,
     }
@@ -140,34 +180,93 @@ fn nominal_index(v: &[f64]) -> Option<usize> {
 fn print_paper_study(g: &PaperGrid) {
     let is_paper = g.stiffness == paper::STEPS_PCT && g.damping == paper::STEPS_PCT;
     if let (Some(i0), Some(j0)) = (nominal_index(g.stiffness), nominal_index(g.damping)) {
-        println!("Table 4 - weighted r.m.s. driver vertical acceleration a_w (Wk) and ISO 2631-1 comfort");
-        println!("{:>10}  {:>9}  {:<26}{}", "stiffness", "a_w m/s2", "comfort", if is_paper { "  paper" } else { "" });
+        println!(
+            "Table 4 - weighted r.m.s. driver vertical acceleration a_w (Wk) and ISO 2631-1 comfort"
+        );
+        println!(
+            "{:>10}  {:>9}  {:<26}{}",
+            "stiffness",
+            "a_w m/s2",
+            "comfort",
+            if is_paper { "  paper" } else { "" }
+        );
         for (i, s) in g.stiffness.iter().enumerate() {
             let c = &g.result.at(&[i, j0]).expect("in grid").metrics.comfort;
-            let paper = if is_paper { format!("  {:.3}", paper::TABLE4_AW_STIFFNESS[i]) } else { String::new() };
-            println!("{:>9.1}%  {:>9.3}  {:<26}{paper}", s, c.aw, c.comfort_label.to_string());
+            let paper = if is_paper {
+                format!("  {:.3}", paper::TABLE4_AW_STIFFNESS[i])
+            } else {
+                String::new()
+            };
+            println!(
+                "{:>9.1}%  {:>9.3}  {:<26}{paper}",
+                s,
+                c.aw,
+                c.comfort_label.to_string()
+            );
         }
-        println!("{:>10}  {:>9}  {:<26}{}", "damping", "a_w m/s2", "comfort", if is_paper { "  paper" } else { "" });
+        println!(
+            "{:>10}  {:>9}  {:<26}{}",
+            "damping",
+            "a_w m/s2",
+            "comfort",
+            if is_paper { "  paper" } else { "" }
+        );
         for (j, d) in g.damping.iter().enumerate() {
             let c = &g.result.at(&[i0, j]).expect("in grid").metrics.comfort;
-            let paper = if is_paper { format!("  {:.3}", paper::TABLE4_AW_DAMPING[j]) } else { String::new() };
-            println!("{:>9.1}%  {:>9.3}  {:<26}{paper}", d, c.aw, c.comfort_label.to_string());
+            let paper = if is_paper {
+                format!("  {:.3}", paper::TABLE4_AW_DAMPING[j])
+            } else {
+                String::new()
+            };
+            println!(
+                "{:>9.1}%  {:>9.3}  {:<26}{paper}",
+                d,
+                c.aw,
+                c.comfort_label.to_string()
+            );
         }
         println!();
         type F = fn(&busdyn_core::assessment::RunMetrics) -> f64;
-        let tables: [(&str, [F; 2], Option<([[f64; 5]; 2], [[f64; 5]; 2])>); 2] = [
-            ("Table 6 - dynamic load coefficient DLC = std(Z)/Z_st", [|m| m.front_axle_load.dlc, |m| m.rear_axle_load.dlc], Some((paper::TABLE6_DLC_STIFFNESS, paper::TABLE6_DLC_DAMPING))),
-            ("Table 7 - crest factor CF = max(Z)/Z_st", [|m| m.front_axle_load.crest_factor, |m| m.rear_axle_load.crest_factor], Some((paper::TABLE7_CF_STIFFNESS, paper::TABLE7_CF_DAMPING))),
+        type PaperValues = Option<([[f64; 5]; 2], [[f64; 5]; 2])>;
+        let tables: [(&str, [F; 2], PaperValues); 2] = [
+            (
+                "Table 6 - dynamic load coefficient DLC = std(Z)/Z_st",
+                [|m| m.front_axle_load.dlc, |m| m.rear_axle_load.dlc],
+                Some((paper::TABLE6_DLC_STIFFNESS, paper::TABLE6_DLC_DAMPING)),
+            ),
+            (
+                "Table 7 - crest factor CF = max(Z)/Z_st",
+                [
+                    |m| m.front_axle_load.crest_factor,
+                    |m| m.rear_axle_load.crest_factor,
+                ],
+                Some((paper::TABLE7_CF_STIFFNESS, paper::TABLE7_CF_DAMPING)),
+            ),
         ];
         for (title, f, pv) in tables {
             println!("{title}");
-            println!("{:>10}  {:>8}  {:>8}{}", "stiffness", "front", "rear", if is_paper { "  paper front  paper rear" } else { "" });
+            println!(
+                "{:>10}  {:>8}  {:>8}{}",
+                "stiffness",
+                "front",
+                "rear",
+                if is_paper {
+                    "  paper front  paper rear"
+                } else {
+                    ""
+                }
+            );
             for (i, s) in g.stiffness.iter().enumerate() {
                 let paper = match (is_paper, pv) {
                     (true, Some((ps, _))) => format!("  {:>11.3}  {:>10.3}", ps[0][i], ps[1][i]),
                     _ => String::new(),
                 };
-                println!("{:>9.1}%  {:>8.4}  {:>8.4}{paper}", s, g.value(i, j0, f[0]), g.value(i, j0, f[1]));
+                println!(
+                    "{:>9.1}%  {:>8.4}  {:>8.4}{paper}",
+                    s,
+                    g.value(i, j0, f[0]),
+                    g.value(i, j0, f[1])
+                );
             }
             println!("{:>10}  {:>8}  {:>8}", "damping", "front", "rear");
             for (j, d) in g.damping.iter().enumerate() {
@@ -175,7 +274,12 @@ fn print_paper_study(g: &PaperGrid) {
                     (true, Some((_, pd))) => format!("  {:>11.3}  {:>10.3}", pd[0][j], pd[1][j]),
                     _ => String::new(),
                 };
-                println!("{:>9.1}%  {:>8.4}  {:>8.4}{paper}", d, g.value(i0, j, f[0]), g.value(i0, j, f[1]));
+                println!(
+                    "{:>9.1}%  {:>8.4}  {:>8.4}{paper}",
+                    d,
+                    g.value(i0, j, f[0]),
+                    g.value(i0, j, f[1])
+                );
             }
             println!();
         }
@@ -185,11 +289,23 @@ fn print_paper_study(g: &PaperGrid) {
         ("Fig. 9 grid - a_w (m/s2)", |m| m.comfort.aw, 3),
         ("Fig. 12a grid - DLC front", |m| m.front_axle_load.dlc, 4),
         ("Fig. 12b grid - DLC rear", |m| m.rear_axle_load.dlc, 4),
-        ("Fig. 13a grid - CF front", |m| m.front_axle_load.crest_factor, 3),
-        ("Fig. 13b grid - CF rear", |m| m.rear_axle_load.crest_factor, 3),
+        (
+            "Fig. 13a grid - CF front",
+            |m| m.front_axle_load.crest_factor,
+            3,
+        ),
+        (
+            "Fig. 13b grid - CF rear",
+            |m| m.rear_axle_load.crest_factor,
+            3,
+        ),
     ];
     if g.stiffness.len() > 11 || g.damping.len() > 11 {
-        println!("(full grids: {} x {} - see --out and --plot)", g.stiffness.len(), g.damping.len());
+        println!(
+            "(full grids: {} x {} - see --out and --plot)",
+            g.stiffness.len(),
+            g.damping.len()
+        );
         return;
     }
     for (title, f, prec) in grids {
@@ -212,7 +328,18 @@ fn print_paper_study(g: &PaperGrid) {
 
 fn print_rows(r: &SweepResult) {
     let cols = r.columns();
-    let keep = |n: &str| r.axes.iter().any(|a| a.column_name() == n) || ["aw_m_s2", "comfort", "dlc_front", "dlc_rear", "cf_front", "cf_rear"].contains(&n);
+    let keep = |n: &str| {
+        r.axes.iter().any(|a| a.column_name() == n)
+            || [
+                "aw_m_s2",
+                "comfort",
+                "dlc_front",
+                "dlc_rear",
+                "cf_front",
+                "cf_rear",
+            ]
+            .contains(&n)
+    };
     let shown: Vec<&(String, ColumnData)> = cols.iter().filter(|(n, _)| keep(n)).collect();
     for (n, _) in &shown {
         print!("{n:>14}");
@@ -241,7 +368,8 @@ fn truncate(s: &str, n: usize) -> String {
 pub fn result_csv(r: &SweepResult) -> Vec<u8> {
     let cols = r.columns();
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(cols.iter().map(|(n, _)| n.as_str())).expect("in-memory write");
+    w.write_record(cols.iter().map(|(n, _)| n.as_str()))
+        .expect("in-memory write");
     for i in 0..r.cases.len() {
         let row: Vec<String> = cols
             .iter()

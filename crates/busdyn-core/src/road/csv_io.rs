@@ -109,18 +109,16 @@ pub fn profile_from_csv_str(text: &str, source: &str) -> Result<Profile> {
                     format!("column `{}`: {cell} is not a finite number", names[j]),
                 ));
             }
-            if j == 0 {
-                if let Some(&prev) = cols[0].last() {
-                    if v <= prev {
-                        return Err(BusdynError::file(
-                            source,
-                            line,
-                            format!(
-                                "distance {v} m does not increase (previous row {prev} m); distances must be strictly increasing"
-                            ),
-                        ));
-                    }
-                }
+            if let Some(&prev) = cols[0].last().filter(|_| j == 0)
+                && v <= prev
+            {
+                return Err(BusdynError::file(
+                    source,
+                    line,
+                    format!(
+                        "distance {v} m does not increase (previous row {prev} m); distances must be strictly increasing"
+                    ),
+                ));
             }
             cols[j].push(v);
         }

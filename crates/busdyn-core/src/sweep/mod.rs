@@ -124,8 +124,7 @@ impl SweepResult {
         for n in varied {
             let unit = crate::params::param_info(n)
                 .map_or("", |p| p.unit)
-                .replace(' ', "_")
-                .replace('/', "_")
+                .replace([' ', '/'], "_")
                 .replace('^', "");
             cols.push((
                 format!("{n}_{unit}"),
