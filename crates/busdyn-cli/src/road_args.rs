@@ -20,7 +20,12 @@ pub struct RoadArgs {
     #[arg(long, value_name = "A-H")]
     pub class: Option<String>,
     /// Synthetic ISO 8608 road with this Gd(n0), m^3 (instead of --class).
-    #[arg(long, value_name = "M3", conflicts_with = "class", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "M3",
+        conflicts_with = "class",
+        allow_negative_numbers = true
+    )]
     pub gd_n0: Option<f64>,
     /// Waviness w of the synthetic road.
     #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
@@ -38,10 +43,20 @@ pub struct RoadArgs {
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub bump_height: Option<f64>,
     /// Bump base length, m.
-    #[arg(long, value_name = "M", default_value_t = 8.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 8.0,
+        allow_negative_numbers = true
+    )]
     pub bump_length: f64,
     /// Bump centre along the profile, m.
-    #[arg(long, value_name = "M", default_value_t = 80.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 80.0,
+        allow_negative_numbers = true
+    )]
     pub bump_at: f64,
     /// Moving-average band-pass SHORT,LONG wavelengths in m (the paper: 0.74,44.44).
     #[arg(long, value_name = "SHORT,LONG")]
@@ -69,11 +84,25 @@ impl RoadArgs {
             let plain = self.bump_height.is_none() && self.bandpass.is_none();
             return Ok(plain.then(RoadSpec::default_road));
         }
-        let class = self.class.as_deref().map(str::parse::<RoadClass>).transpose()?;
+        let class = self
+            .class
+            .as_deref()
+            .map(str::parse::<RoadClass>)
+            .transpose()?;
         let iso = self.iso()?;
-        let bump = self.bump_height.map(|h| Bump { height_m: h, length_m: self.bump_length, center_m: self.bump_at });
+        let bump = self.bump_height.map(|h| Bump {
+            height_m: h,
+            length_m: self.bump_length,
+            center_m: self.bump_at,
+        });
         let bandpass = self.bandpass.as_deref().map(parse_bandpass).transpose()?;
-        Ok(Some(RoadSpec { iso, class, bump, bandpass, zero_start: false }))
+        Ok(Some(RoadSpec {
+            iso,
+            class,
+            bump,
+            bandpass,
+            zero_start: false,
+        }))
     }
 
     fn iso(&self) -> Result<Iso8608> {

@@ -36,13 +36,28 @@ impl ParamsArgs {
 #[derive(Args, Debug, Clone)]
 pub struct RunArgs {
     /// Forward speed, km/h.
-    #[arg(long, value_name = "KMH", default_value_t = 80.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "KMH",
+        default_value_t = 80.0,
+        allow_negative_numbers = true
+    )]
     pub speed: f64,
     /// Duration, s.
-    #[arg(long, value_name = "S", default_value_t = 7.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 7.0,
+        allow_negative_numbers = true
+    )]
     pub duration: f64,
     /// Output step, s (the road is sampled on the same grid).
-    #[arg(long, value_name = "S", default_value_t = 1e-3, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 1e-3,
+        allow_negative_numbers = true
+    )]
     pub dt: f64,
     /// Integrator: exact (first-order-hold matrix exponential), rk4 or dopri5.
     #[arg(long, default_value = "exact")]
@@ -131,7 +146,12 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
             "metrics": metrics,
             "warnings": metrics.warnings(),
         });
-        write_atomically(path, serde_json::to_string_pretty(&json).expect("serialisable").as_bytes())?;
+        write_atomically(
+            path,
+            serde_json::to_string_pretty(&json)
+                .expect("serialisable")
+                .as_bytes(),
+        )?;
         println!("wrote metrics to {}", path.display());
     }
     if let Some(path) = &a.psd {
@@ -167,11 +187,21 @@ fn print_summary(sim: &Simulation, m: &RunMetrics, road: &str) {
         r.initial
     );
     let st = sim.model.static_loads;
-    println!("static tyre loads: front {:.1} N, rear {:.1} N", st[0], st[1]);
+    println!(
+        "static tyre loads: front {:.1} N, rear {:.1} N",
+        st[0], st[1]
+    );
     println!();
     println!("vertical accelerations, m/s^2 (paper Table 3 statistics)");
-    println!("{:<20} {:>10} {:>10} {:>10}", "", "driver", "front axle", "rear axle");
-    let cols = [&m.driver_acceleration, &m.front_axle_acceleration, &m.rear_axle_acceleration];
+    println!(
+        "{:<20} {:>10} {:>10} {:>10}",
+        "", "driver", "front axle", "rear axle"
+    );
+    let cols = [
+        &m.driver_acceleration,
+        &m.front_axle_acceleration,
+        &m.rear_axle_acceleration,
+    ];
     type Row = fn(&SignalStats) -> f64;
     let rows: [(&str, Row); 6] = [
         ("maximum", |s| s.max),
@@ -182,32 +212,70 @@ fn print_summary(sim: &Simulation, m: &RunMetrics, road: &str) {
         ("RMS", |s| s.rms),
     ];
     for (name, f) in rows {
-        println!("{name:<20} {:>10.4} {:>10.4} {:>10.4}", f(cols[0]), f(cols[1]), f(cols[2]));
+        println!(
+            "{name:<20} {:>10.4} {:>10.4} {:>10.4}",
+            f(cols[0]),
+            f(cols[1]),
+            f(cols[2])
+        );
     }
     println!();
     let c = &m.comfort;
     let opt = |v: Option<f64>| v.map_or("n/a".to_string(), |x| format!("{x:.3}"));
-    println!("ride comfort, driver seat (ISO 2631-1, {} weighting)", c.weighting);
-    println!("  a_w (time domain)        {:.4} m/s^2  -> {}", c.aw, c.comfort_label);
+    println!(
+        "ride comfort, driver seat (ISO 2631-1, {} weighting)",
+        c.weighting
+    );
+    println!(
+        "  a_w (time domain)        {:.4} m/s^2  -> {}",
+        c.aw, c.comfort_label
+    );
     let labels: Vec<String> = c.comfort_labels.iter().map(|l| l.to_string()).collect();
     println!("  Annex C ranges holding it {}", labels.join(" / "));
     println!("  a_w (frequency domain)   {:.4} m/s^2", c.aw_freq);
     println!("  VDV                      {:.4} m/s^1.75", c.vdv);
     println!("  MTVV (1 s)               {:.4} m/s^2", c.mtvv);
     println!("  crest factor (weighted)  {}", opt(c.crest_factor));
-    println!("  MTVV/a_w {}, VDV/(a_w T^1/4) {}, basic method sufficient: {}", opt(c.mtvv_ratio), opt(c.vdv_ratio), if c.basic_method_sufficient { "yes" } else { "no" });
+    println!(
+        "  MTVV/a_w {}, VDV/(a_w T^1/4) {}, basic method sufficient: {}",
+        opt(c.mtvv_ratio),
+        opt(c.vdv_ratio),
+        if c.basic_method_sufficient {
+            "yes"
+        } else {
+            "no"
+        }
+    );
     println!();
     println!("road load per axle");
     println!("{:<26} {:>10} {:>10}", "", "front", "rear");
     let (f, re) = (&m.front_axle_load, &m.rear_axle_load);
-    println!("{:<26} {:>10.4} {:>10.4}", "DLC = std(Z)/Z_st", f.dlc, re.dlc);
-    println!("{:<26} {:>10.4} {:>10.4}", "CF = max(Z)/Z_st", f.crest_factor, re.crest_factor);
-    println!("{:<26} {:>10.4} {:>10.4}", "Eisenmann 1+6DLC^2+3DLC^4", f.eisenmann, re.eisenmann);
-    println!("{:<26} {:>10.4} {:>10.4}", "mean (Z/Z_st)^4", f.power_mean_factor, re.power_mean_factor);
+    println!(
+        "{:<26} {:>10.4} {:>10.4}",
+        "DLC = std(Z)/Z_st", f.dlc, re.dlc
+    );
+    println!(
+        "{:<26} {:>10.4} {:>10.4}",
+        "CF = max(Z)/Z_st", f.crest_factor, re.crest_factor
+    );
+    println!(
+        "{:<26} {:>10.4} {:>10.4}",
+        "Eisenmann 1+6DLC^2+3DLC^4", f.eisenmann, re.eisenmann
+    );
+    println!(
+        "{:<26} {:>10.4} {:>10.4}",
+        "mean (Z/Z_st)^4", f.power_mean_factor, re.power_mean_factor
+    );
     println!("{:<26} {:>10.0} {:>10.0}", "min Z, N", f.min_n, re.min_n);
     println!("{:<26} {:>10.0} {:>10.0}", "max Z, N", f.max_n, re.max_n);
-    println!("spatial damage factor (95th pct aggregate force, n = 4): {:.4}", m.spatial_damage_95);
-    println!("driver-seat contact force: min {:.1} N", m.seat_contact_min_n);
+    println!(
+        "spatial damage factor (95th pct aggregate force, n = 4): {:.4}",
+        m.spatial_damage_95
+    );
+    println!(
+        "driver-seat contact force: min {:.1} N",
+        m.seat_contact_min_n
+    );
     let warnings = m.warnings();
     if !warnings.is_empty() {
         println!();
@@ -222,12 +290,31 @@ fn psd_csv(sim: &Simulation) -> Result<Vec<u8>> {
     let fs = 1.0 / sim.run.dt_s;
     let cfg = WelchConfig::matlab_default(r.len());
     let st = sim.model.static_loads;
-    let dynamic = |i: usize| r.tyre_load_n[i].iter().map(|z| z - st[i]).collect::<Vec<f64>>();
+    let dynamic = |i: usize| {
+        r.tyre_load_n[i]
+            .iter()
+            .map(|z| z - st[i])
+            .collect::<Vec<f64>>()
+    };
     let driver = welch(r.driver_acceleration(), fs, &cfg)?;
     let front = welch(&dynamic(0), fs, &cfg)?;
     let rear = welch(&dynamic(1), fs, &cfg)?;
-    let names = ["freq_hz", "psd_acc_driver_m2_s4_hz", "psd_dyn_load_front_n2_hz", "psd_dyn_load_rear_n2_hz"].map(String::from);
-    Ok(columns_csv(&names, &[&driver.freq_hz, &driver.density, &front.density, &rear.density]))
+    let names = [
+        "freq_hz",
+        "psd_acc_driver_m2_s4_hz",
+        "psd_dyn_load_front_n2_hz",
+        "psd_dyn_load_rear_n2_hz",
+    ]
+    .map(String::from);
+    Ok(columns_csv(
+        &names,
+        &[
+            &driver.freq_hz,
+            &driver.density,
+            &front.density,
+            &rear.density,
+        ],
+    ))
 }
 
 /// Run `busdyn params`.

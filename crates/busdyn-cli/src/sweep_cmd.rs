@@ -3,6 +3,7 @@
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
+use busdyn_core::assessment::RunMetrics;
 use busdyn_core::paper;
 use busdyn_core::sweep::{
     Axis, ColumnData, RoadSource, RoadSpec, SweepResult, SweepSpec, ValueMode, paper_axes,
@@ -144,12 +145,7 @@ pub struct PaperGrid<'a> {
 
 impl PaperGrid<'_> {
     /// Value of `f` at stiffness index i and damping index j.
-    pub fn value(
-        &self,
-        i: usize,
-        j: usize,
-        f: fn(&busdyn_core::assessment::RunMetrics) -> f64,
-    ) -> f64 {
+    pub fn value(&self, i: usize, j: usize, f: fn(&RunMetrics) -> f64) -> f64 {
         f(&self.result.at(&[i, j]).expect("in grid").metrics)
     }
 }
@@ -177,114 +173,107 @@ fn nominal_index(v: &[f64]) -> Option<usize> {
     v.iter().position(|x| x.abs() < 1e-9)
 }
 
+/// One axis of the paper's grid varied at the other's nominal value (its one-at-a-time tables).
+struct Slice<'a> {
+    name: &'static str,
+    values: &'a [f64],
+    cases: Vec<&'a RunMetrics>,
+    /// Index of this slice in the paper's tables (0 stiffness, 1 damping).
+    paper: usize,
+}
+
+fn slices<'a>(g: &PaperGrid<'a>, i0: usize, j0: usize) -> [Slice<'a>; 2] {
+    let at = |i: usize, j: usize| &g.result.at(&[i, j]).expect("in grid").metrics;
+    [
+        Slice {
+            name: "stiffness",
+            values: g.stiffness,
+            cases: (0..g.stiffness.len()).map(|i| at(i, j0)).collect(),
+            paper: 0,
+        },
+        Slice {
+            name: "damping",
+            values: g.damping,
+            cases: (0..g.damping.len()).map(|j| at(i0, j)).collect(),
+            paper: 1,
+        },
+    ]
+}
+
 fn print_paper_study(g: &PaperGrid) {
     let is_paper = g.stiffness == paper::STEPS_PCT && g.damping == paper::STEPS_PCT;
     if let (Some(i0), Some(j0)) = (nominal_index(g.stiffness), nominal_index(g.damping)) {
+        let sl = slices(g, i0, j0);
+        let paper_head = |h: &'static str| if is_paper { h } else { "" };
         println!(
             "Table 4 - weighted r.m.s. driver vertical acceleration a_w (Wk) and ISO 2631-1 comfort"
         );
-        println!(
-            "{:>10}  {:>9}  {:<26}{}",
-            "stiffness",
-            "a_w m/s2",
-            "comfort",
-            if is_paper { "  paper" } else { "" }
-        );
-        for (i, s) in g.stiffness.iter().enumerate() {
-            let c = &g.result.at(&[i, j0]).expect("in grid").metrics.comfort;
-            let paper = if is_paper {
-                format!("  {:.3}", paper::TABLE4_AW_STIFFNESS[i])
-            } else {
-                String::new()
-            };
+        let table4 = [paper::TABLE4_AW_STIFFNESS, paper::TABLE4_AW_DAMPING];
+        for s in &sl {
             println!(
-                "{:>9.1}%  {:>9.3}  {:<26}{paper}",
-                s,
-                c.aw,
-                c.comfort_label.to_string()
+                "{:>10}  {:>9}  {:<26}{}",
+                s.name,
+                "a_w m/s2",
+                "comfort",
+                paper_head("  paper")
             );
-        }
-        println!(
-            "{:>10}  {:>9}  {:<26}{}",
-            "damping",
-            "a_w m/s2",
-            "comfort",
-            if is_paper { "  paper" } else { "" }
-        );
-        for (j, d) in g.damping.iter().enumerate() {
-            let c = &g.result.at(&[i0, j]).expect("in grid").metrics.comfort;
-            let paper = if is_paper {
-                format!("  {:.3}", paper::TABLE4_AW_DAMPING[j])
-            } else {
-                String::new()
-            };
-            println!(
-                "{:>9.1}%  {:>9.3}  {:<26}{paper}",
-                d,
-                c.aw,
-                c.comfort_label.to_string()
-            );
+            for (k, (v, m)) in s.values.iter().zip(&s.cases).enumerate() {
+                let p = if is_paper {
+                    format!("  {:.3}", table4[s.paper][k])
+                } else {
+                    String::new()
+                };
+                println!(
+                    "{v:>9.1}%  {:>9.3}  {:<26}{p}",
+                    m.comfort.aw,
+                    m.comfort.comfort_label.to_string()
+                );
+            }
         }
         println!();
-        type F = fn(&busdyn_core::assessment::RunMetrics) -> f64;
-        type PaperValues = Option<([[f64; 5]; 2], [[f64; 5]; 2])>;
-        let tables: [(&str, [F; 2], PaperValues); 2] = [
+        type Pair = fn(&RunMetrics) -> [f64; 2];
+        let tables: [(&str, Pair, [[[f64; 5]; 2]; 2]); 2] = [
             (
                 "Table 6 - dynamic load coefficient DLC = std(Z)/Z_st",
-                [|m| m.front_axle_load.dlc, |m| m.rear_axle_load.dlc],
-                Some((paper::TABLE6_DLC_STIFFNESS, paper::TABLE6_DLC_DAMPING)),
+                |m| [m.front_axle_load.dlc, m.rear_axle_load.dlc],
+                [paper::TABLE6_DLC_STIFFNESS, paper::TABLE6_DLC_DAMPING],
             ),
             (
                 "Table 7 - crest factor CF = max(Z)/Z_st",
-                [
-                    |m| m.front_axle_load.crest_factor,
-                    |m| m.rear_axle_load.crest_factor,
-                ],
-                Some((paper::TABLE7_CF_STIFFNESS, paper::TABLE7_CF_DAMPING)),
+                |m| {
+                    [
+                        m.front_axle_load.crest_factor,
+                        m.rear_axle_load.crest_factor,
+                    ]
+                },
+                [paper::TABLE7_CF_STIFFNESS, paper::TABLE7_CF_DAMPING],
             ),
         ];
-        for (title, f, pv) in tables {
+        for (title, f, published) in tables {
             println!("{title}");
-            println!(
-                "{:>10}  {:>8}  {:>8}{}",
-                "stiffness",
-                "front",
-                "rear",
-                if is_paper {
-                    "  paper front  paper rear"
-                } else {
-                    ""
+            for s in &sl {
+                println!(
+                    "{:>10}  {:>8}  {:>8}{}",
+                    s.name,
+                    "front",
+                    "rear",
+                    paper_head("  paper front  paper rear")
+                );
+                for (k, (v, m)) in s.values.iter().zip(&s.cases).enumerate() {
+                    let [front, rear] = f(m);
+                    let pv = &published[s.paper];
+                    let p = if is_paper {
+                        format!("  {:>11.3}  {:>10.3}", pv[0][k], pv[1][k])
+                    } else {
+                        String::new()
+                    };
+                    println!("{v:>9.1}%  {front:>8.4}  {rear:>8.4}{p}");
                 }
-            );
-            for (i, s) in g.stiffness.iter().enumerate() {
-                let paper = match (is_paper, pv) {
-                    (true, Some((ps, _))) => format!("  {:>11.3}  {:>10.3}", ps[0][i], ps[1][i]),
-                    _ => String::new(),
-                };
-                println!(
-                    "{:>9.1}%  {:>8.4}  {:>8.4}{paper}",
-                    s,
-                    g.value(i, j0, f[0]),
-                    g.value(i, j0, f[1])
-                );
-            }
-            println!("{:>10}  {:>8}  {:>8}", "damping", "front", "rear");
-            for (j, d) in g.damping.iter().enumerate() {
-                let paper = match (is_paper, pv) {
-                    (true, Some((_, pd))) => format!("  {:>11.3}  {:>10.3}", pd[0][j], pd[1][j]),
-                    _ => String::new(),
-                };
-                println!(
-                    "{:>9.1}%  {:>8.4}  {:>8.4}{paper}",
-                    d,
-                    g.value(i0, j, f[0]),
-                    g.value(i0, j, f[1])
-                );
             }
             println!();
         }
     }
-    type F = fn(&busdyn_core::assessment::RunMetrics) -> f64;
+    type F = fn(&RunMetrics) -> f64;
     let grids: [(&str, F, usize); 5] = [
         ("Fig. 9 grid - a_w (m/s2)", |m| m.comfort.aw, 3),
         ("Fig. 12a grid - DLC front", |m| m.front_axle_load.dlc, 4),

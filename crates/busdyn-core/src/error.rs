@@ -72,6 +72,14 @@ pub enum BusdynError {
         /// Why, with the value and what is allowed.
         message: String,
     },
+    /// An error in one case of a sweep, with the case's grid coordinates.
+    #[error("sweep case {case}: {error}")]
+    InCase {
+        /// The case's axis values, e.g. `stiffness_pct = -50, damping_pct = 25`.
+        case: String,
+        /// What went wrong in it.
+        error: Box<BusdynError>,
+    },
     /// A numerical method failed (e.g. a step size underflow in dopri5).
     #[error("numerical failure in {what}: {message}")]
     Numerical {

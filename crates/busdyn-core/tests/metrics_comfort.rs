@@ -12,22 +12,8 @@ use busdyn_core::metrics::comfort_label::{ComfortLabel, comfort_label, comfort_l
 use busdyn_core::metrics::freq_domain::{weight_freq, weighted_rms_freq};
 use busdyn_core::metrics::weighting::{Weighting, weight};
 
-/// xorshift64* with Box–Muller: a small deterministic Gaussian source for the tests.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let r = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        ((r >> 11) as f64 + 0.5) / (1u64 << 53) as f64 // in (0, 1)
-    }
-    fn gauss(&mut self) -> f64 {
-        let (u1, u2) = (self.uniform(), self.uniform());
-        (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
-    }
-}
+mod common;
+use common::Rng;
 
 fn sine(a: f64, f0: f64, fs: f64, n: usize) -> Vec<f64> {
     (0..n)

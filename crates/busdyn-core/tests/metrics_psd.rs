@@ -7,22 +7,8 @@ use busdyn_core::BusdynError;
 use busdyn_core::metrics::psd::{Detrend, WelchConfig, Window, welch};
 use busdyn_core::metrics::weighting::Weighting;
 
-/// xorshift64* with Box–Muller (deterministic test noise).
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let r = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        ((r >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn gauss(&mut self) -> f64 {
-        let (u1, u2) = (self.uniform(), self.uniform());
-        (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
-    }
-}
+mod common;
+use common::Rng;
 
 fn noise(n: usize, sigma: f64, seed: u64) -> Vec<f64> {
     let mut rng = Rng(seed);

@@ -1,7 +1,6 @@
 //! Road-load figures against Gaussian theory, the Eisenmann table of
 //! reference/fuel_damage.md §3.2, and a spatial (aggregate-force) case worked by hand.
 
-use std::f64::consts::PI;
 
 use busdyn_core::BusdynError;
 use busdyn_core::metrics::road_load::{
@@ -9,22 +8,8 @@ use busdyn_core::metrics::road_load::{
     spatial_damage_percentile,
 };
 
-/// xorshift64* with Box–Muller (deterministic test noise).
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let r = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        ((r >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn gauss(&mut self) -> f64 {
-        let (u1, u2) = (self.uniform(), self.uniform());
-        (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
-    }
-}
+mod common;
+use common::Rng;
 
 #[test]
 fn gaussian_loads_give_dlc_and_eisenmann_within_sampling_error() {

@@ -337,11 +337,7 @@ fn describe_case(spec: &SweepSpec, case: &Case, e: BusdynError) -> BusdynError {
             }
         })
         .collect();
-    BusdynError::invalid(
-        format!("sweep case {}", coords.join(", ")),
-        e.to_string(),
-        "a case that runs",
-    )
+    BusdynError::InCase { case: coords.join(", "), error: Box::new(e) }
 }
 
 /// Expand the grid into cases and build the distinct roads they need.
