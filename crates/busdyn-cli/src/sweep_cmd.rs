@@ -232,7 +232,9 @@ fn print_paper_study(g: &PaperGrid) {
         }
         println!();
         type Pair = fn(&RunMetrics) -> [f64; 2];
-        let tables: [(&str, Pair, [[[f64; 5]; 2]; 2]); 2] = [
+        // Published [stiffness, damping] slices, each [front, rear] over the five steps.
+        type Published = [[[f64; 5]; 2]; 2];
+        let tables: [(&str, Pair, Published); 2] = [
             (
                 "Table 6 - dynamic load coefficient DLC = std(Z)/Z_st",
                 |m| [m.front_axle_load.dlc, m.rear_axle_load.dlc],

@@ -6,7 +6,10 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn busdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_busdyn")).args(args).output().expect("run busdyn")
+    Command::new(env!("CARGO_BIN_EXE_busdyn"))
+        .args(args)
+        .output()
+        .expect("run busdyn")
 }
 
 fn stdout(o: &Output) -> String {
@@ -33,8 +36,18 @@ fn simulate_runs_on_embedded_defaults_and_writes_csv() {
     assert!(s.contains("64104.5") && s.contains("108547.6"), "{s}");
     let csv = std::fs::read_to_string(&out).unwrap();
     let header = csv.lines().next().unwrap();
-    for col in ["t_s", "acc_driver_m_s2", "tyre_load_front_n", "tyre_load_rear_n", "contact_force_driver_seat_n", "susp_deflection_front_m"] {
-        assert!(header.split(',').any(|h| h == col), "missing {col} in {header}");
+    for col in [
+        "t_s",
+        "acc_driver_m_s2",
+        "tyre_load_front_n",
+        "tyre_load_rear_n",
+        "contact_force_driver_seat_n",
+        "susp_deflection_front_m",
+    ] {
+        assert!(
+            header.split(',').any(|h| h == col),
+            "missing {col} in {header}"
+        );
     }
     assert_eq!(csv.lines().count(), 7002);
 }
@@ -48,7 +61,12 @@ fn params_prints_the_effective_parameters() {
 
 fn assert_fails(args: &[&str], needles: &[&str]) {
     let o = busdyn(args);
-    assert_eq!(o.status.code(), Some(2), "{args:?} should fail: {}", stdout(&o));
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{args:?} should fail: {}",
+        stdout(&o)
+    );
     let e = stderr(&o);
     for n in needles {
         assert!(e.contains(n), "{args:?}: '{n}' not in: {e}");
@@ -58,11 +76,20 @@ fn assert_fails(args: &[&str], needles: &[&str]) {
 #[test]
 fn bad_run_options_are_reported() {
     assert_fails(&["simulate", "--speed", "-5"], &["speed", "-5"]);
-    assert_fails(&["simulate", "--solver", "euler"], &["euler", "rk4, dopri5, exact"]);
+    assert_fails(
+        &["simulate", "--solver", "euler"],
+        &["euler", "rk4, dopri5, exact"],
+    );
     assert_fails(&["simulate", "--dt", "0"], &["dt"]);
-    assert_fails(&["simulate", "--duration", "0.0015"], &["whole number of steps"]);
+    assert_fails(
+        &["simulate", "--duration", "0.0015"],
+        &["whole number of steps"],
+    );
     assert_fails(&["simulate", "--initial", "rest"], &["zero or equilibrium"]);
-    assert_fails(&["simulate", "--duration", "60"], &["road profile too short", "m long"]);
+    assert_fails(
+        &["simulate", "--duration", "60"],
+        &["road profile too short", "m long"],
+    );
     assert_fails(&["simulate", "--class", "Q"], &["A, B, C"]);
     assert_fails(&["simulate", "--bandpass", "3"], &["SHORT,LONG"]);
 }
@@ -77,7 +104,10 @@ fn bad_files_are_reported_with_file_and_line() {
     std::fs::write(&params, "preset = \"ik301\"\nc_fz = 1.0\n").unwrap();
     let p = params.to_str().unwrap();
     assert_fails(&["simulate", "--params", p], &[&format!("{p}:2:"), "c_fz"]);
-    assert_fails(&["simulate", "--road", "/no/such/road.csv"], &["cannot read", "/no/such/road.csv"]);
+    assert_fails(
+        &["simulate", "--road", "/no/such/road.csv"],
+        &["cannot read", "/no/such/road.csv"],
+    );
 }
 
 #[test]
@@ -95,7 +125,17 @@ fn a_failed_run_leaves_an_existing_output_untouched() {
 #[test]
 fn road_subcommand_writes_a_profile_that_simulate_reads_back() {
     let road = tmp("classB.csv");
-    let o = busdyn(&["road", "--class", "B", "--seed", "3", "--length", "300", "--out", road.to_str().unwrap()]);
+    let o = busdyn(&[
+        "road",
+        "--class",
+        "B",
+        "--seed",
+        "3",
+        "--length",
+        "300",
+        "--out",
+        road.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let o = busdyn(&["simulate", "--road", road.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -105,19 +145,47 @@ fn road_subcommand_writes_a_profile_that_simulate_reads_back() {
 fn sweep_prints_the_papers_tables_and_writes_rows_and_plots() {
     let out = tmp("sweep.csv");
     let plots = tmp("plots");
-    let o = busdyn(&["sweep", "--threads", "2", "--out", out.to_str().unwrap(), "--plot", plots.to_str().unwrap()]);
+    let o = busdyn(&[
+        "sweep",
+        "--threads",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let s = stdout(&o);
-    for needle in ["Table 4", "Table 6", "Table 7", "Fig. 9 grid", "Fig. 13b grid", "synthetic stand-in", "0.418"] {
+    for needle in [
+        "Table 4",
+        "Table 6",
+        "Table 7",
+        "Fig. 9 grid",
+        "Fig. 13b grid",
+        "synthetic stand-in",
+        "0.418",
+    ] {
         assert!(s.contains(needle), "'{needle}' missing:\n{s}");
     }
     let csv = std::fs::read_to_string(&out).unwrap();
     assert_eq!(csv.lines().count(), 26);
-    assert!(csv.lines().next().unwrap().starts_with("case,stiffness_pct,damping_pct,c_fa_N_m,c_ra_N_m,b_fa_N_s_m,b_ra_N_s_m,aw_m_s2"), "{}", csv.lines().next().unwrap());
+    assert!(
+        csv.lines().next().unwrap().starts_with(
+            "case,stiffness_pct,damping_pct,c_fa_N_m,c_ra_N_m,b_fa_N_s_m,b_ra_N_s_m,aw_m_s2"
+        ),
+        "{}",
+        csv.lines().next().unwrap()
+    );
     for stem in ["aw", "dlc_front", "dlc_rear", "cf_front", "cf_rear"] {
         for ext in ["svg", "png"] {
             let f = plots.join(format!("{stem}.{ext}"));
-            assert!(std::fs::metadata(&f).map(|m| m.len() > 1000).unwrap_or(false), "{}", f.display());
+            assert!(
+                std::fs::metadata(&f)
+                    .map(|m| m.len() > 1000)
+                    .unwrap_or(false),
+                "{}",
+                f.display()
+            );
         }
     }
 }
@@ -127,7 +195,17 @@ fn sweep_results_do_not_depend_on_the_thread_count() {
     let a = tmp("t1.csv");
     let b = tmp("t2.csv");
     for (t, f) in [("1", &a), ("2", &b)] {
-        let o = busdyn(&["sweep", "--threads", t, "--vary", "stiffness=-50:50:3", "--vary", "speed_kmh=60,90", "--out", f.to_str().unwrap()]);
+        let o = busdyn(&[
+            "sweep",
+            "--threads",
+            t,
+            "--vary",
+            "stiffness=-50:50:3",
+            "--vary",
+            "speed_kmh=60,90",
+            "--out",
+            f.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{}", stderr(&o));
     }
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
@@ -136,10 +214,19 @@ fn sweep_results_do_not_depend_on_the_thread_count() {
 #[test]
 fn bad_sweeps_are_reported() {
     assert_fails(&["sweep", "--threads", "0"], &["--threads", "at least 1"]);
-    assert_fails(&["sweep", "--vary", "stifness=-50,50"], &["stifness", "stiffness", "c_fa", "speed_kmh"]);
+    assert_fails(
+        &["sweep", "--vary", "stifness=-50,50"],
+        &["stifness", "stiffness", "c_fa", "speed_kmh"],
+    );
     assert_fails(&["sweep", "--vary", "damping=-50:50:0"], &["empty range"]);
-    assert_fails(&["sweep", "--vary", "stiffness=-120,0"], &["-120", "positive"]);
-    assert_fails(&["sweep", "--vary", "b_fa=abs:-1,1"], &["b_fa", "zero or a positive"]);
+    assert_fails(
+        &["sweep", "--vary", "stiffness=-120,0"],
+        &["-120", "positive"],
+    );
+    assert_fails(
+        &["sweep", "--vary", "b_fa=abs:-1,1"],
+        &["b_fa", "zero or a positive"],
+    );
     assert_fails(&["sweep", "--steps", "1"], &["--steps", "at least 2"]);
 }
 
@@ -150,14 +237,30 @@ fn metrics_weights_a_column_of_a_record() {
     assert!(o.status.success());
     let sim = stdout(&o);
     let json = tmp("m.json");
-    let o = busdyn(&["metrics", rec.to_str().unwrap(), "--column", "acc_driver_m_s2", "--metrics-json", json.to_str().unwrap()]);
+    let o = busdyn(&[
+        "metrics",
+        rec.to_str().unwrap(),
+        "--column",
+        "acc_driver_m_s2",
+        "--metrics-json",
+        json.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let s = stdout(&o);
     // The same a_w as simulate printed (the CSV holds round-trip floats), inferred fs 1000 Hz.
-    let aw_line = |t: &str| t.lines().find(|l| l.contains("a_w (time domain)")).unwrap().split_whitespace().nth(3).unwrap().to_string();
+    let aw_line = |t: &str| {
+        t.lines()
+            .find(|l| l.contains("a_w (time domain)"))
+            .unwrap()
+            .split_whitespace()
+            .nth(3)
+            .unwrap()
+            .to_string()
+    };
     assert_eq!(aw_line(&s), aw_line(&sim));
     assert!(s.contains("1000 Hz"), "{s}");
-    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert!(j["aw"].as_f64().unwrap() > 0.0);
 }
 
@@ -166,13 +269,32 @@ fn bad_metric_inputs_are_reported() {
     let rec = tmp("short.csv");
     std::fs::write(&rec, "t_s,a\n0,1\n0.001,2\n").unwrap();
     let r = rec.to_str().unwrap();
-    assert_fails(&["metrics", r, "--column", "b"], &["no column `b`", "t_s, a"]);
+    assert_fails(
+        &["metrics", r, "--column", "b"],
+        &["no column `b`", "t_s, a"],
+    );
     assert_fails(&["metrics", r, "--column", "a"], &["samples"]);
-    assert_fails(&["metrics", r, "--column", "a", "--weighting", "Wz"], &["Wz", "Wk"]);
+    assert_fails(
+        &["metrics", r, "--column", "a", "--weighting", "Wz"],
+        &["Wz", "Wk"],
+    );
     let bad = tmp("bad.csv");
     std::fs::write(&bad, "a\n1\nx\n").unwrap();
-    assert_fails(&["metrics", bad.to_str().unwrap(), "--column", "a", "--fs", "100"], &[":3:", "`x` is not a number"]);
+    assert_fails(
+        &[
+            "metrics",
+            bad.to_str().unwrap(),
+            "--column",
+            "a",
+            "--fs",
+            "100",
+        ],
+        &[":3:", "`x` is not a number"],
+    );
     let nofs = tmp("nofs.csv");
     std::fs::write(&nofs, "a\n1\n2\n").unwrap();
-    assert_fails(&["metrics", nofs.to_str().unwrap(), "--column", "a"], &["--fs"]);
+    assert_fails(
+        &["metrics", nofs.to_str().unwrap(), "--column", "a"],
+        &["--fs"],
+    );
 }
