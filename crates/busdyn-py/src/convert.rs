@@ -1,0 +1,184 @@
+//! Translation between Python objects and core values: the `BusdynError` exception, numpy
+//! arrays in (any numeric dtype, any strides, checked for shape and finiteness) and out.
+
+use nalgebra::{Dim, Matrix, RawStorage};
+use numpy::ndarray::Array2;
+use numpy::{
+    IntoPyArray, PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray,
+    PyUntypedArrayMethods,
+};
+use pyo3::prelude::*;
+use pyo3::types::PyString;
+
+pyo3::create_exception!(
+    busdyn,
+    BusdynError,
+    pyo3::exceptions::PyValueError,
+    "Every error of busdyn: invalid parameters, runs, roads, signals or files. A ValueError \
+     whose message is the core's message (the offending value and what is allowed)."
+);
+
+/// Raise a core error as `busdyn.BusdynError` with the core's message.
+pub fn core_err(e: busdyn_core::BusdynError) -> PyErr {
+    BusdynError::new_err(e.to_string())
+}
+
+/// A `busdyn.BusdynError` with `name = value: allowed`, the core's wording for a bad value.
+pub fn invalid(name: &str, value: impl ToString, allowed: &str) -> PyErr {
+    core_err(busdyn_core::BusdynError::invalid(name, value, allowed))
+}
+
+/// `?`-friendly conversion of core results.
+pub trait CoreResult<T> {
+    /// Turn a core error into `busdyn.BusdynError`.
+    fn py(self) -> PyResult<T>;
+}
+
+impl<T> CoreResult<T> for busdyn_core::Result<T> {
+    fn py(self) -> PyResult<T> {
+        self.map_err(core_err)
+    }
+}
+
+/// A Python object's `repr()`, for messages (never fails).
+pub fn repr_of(obj: &Bound<'_, PyAny>) -> String {
+    obj.repr()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|_| "<unprintable object>".to_string())
+}
+
+/// Turn anything array-like into an owned 1-D `f64` vector.
+///
+/// Accepts numpy arrays of any real numeric dtype (bool, integer, float), any byte order,
+/// strides or alignment, and sequences of numbers; rejects complex, object, string and datetime
+/// data, any shape other than 1-D, and NaN or infinite values — each with a `BusdynError` that
+/// names the argument. The data are copied, so the caller may release the GIL while using them
+/// without racing Python code that mutates the array.
+pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    let fast = obj.cast::<PyArray1<f64>>().ok().filter(|a| a.is_aligned());
+    let v = if let Some(a) = fast {
+        // Fast path: already aligned float64 in native byte order (any strides).
+        a.try_readonly()
+            .map_err(|e| invalid(what, "a numpy array", &format!("a readable array ({e})")))?
+            .as_array()
+            .to_vec()
+    } else {
+        let arr = as_float64_array(obj, what)?;
+        if arr.ndim() != 1 {
+            return Err(invalid(
+                what,
+                format!("an array of shape {}", shape_str(arr.shape())),
+                "a 1-D array (use .ravel() or select one column)",
+            ));
+        }
+        arr.cast::<PyArray1<f64>>()
+            .map_err(|e| invalid(what, repr_of(obj), &format!("a 1-D float64 array ({e})")))?
+            .try_readonly()
+            .map_err(|e| invalid(what, "a numpy array", &format!("a readable array ({e})")))?
+            .as_array()
+            .to_vec()
+    };
+    if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(invalid(
+            &format!("{what}[{i}]"),
+            x,
+            "finite numbers (no NaN or infinity)",
+        ));
+    }
+    Ok(v)
+}
+
+/// A fresh aligned, native-order float64 copy of `obj` (`numpy.array(obj, dtype=float64)`),
+/// after checking that the data are real numbers.
+fn as_float64_array<'py>(
+    obj: &Bound<'py, PyAny>,
+    what: &str,
+) -> PyResult<Bound<'py, PyUntypedArray>> {
+    let py = obj.py();
+    if obj.is_instance_of::<PyString>() {
+        return Err(invalid(
+            what,
+            repr_of(obj),
+            "an array of numbers, not a string",
+        ));
+    }
+    let np = py.import("numpy")?;
+    let raw = np.call_method1("asarray", (obj,)).map_err(|e| {
+        invalid(
+            what,
+            short(&repr_of(obj)),
+            &format!("an array of real numbers ({})", e.value(py)),
+        )
+    })?;
+    let raw = raw
+        .cast_into::<PyUntypedArray>()
+        .map_err(|_| invalid(what, short(&repr_of(obj)), "an array of real numbers"))?;
+    let kind = raw.dtype().kind();
+    if !matches!(kind, b'b' | b'i' | b'u' | b'f') {
+        let dtype = raw
+            .dtype()
+            .str()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let why = match kind {
+            b'c' => "real numbers; it is complex (take .real or abs() first)",
+            b'O' => "numbers; it holds Python objects (None or mixed types?)",
+            b'U' | b'S' => "numbers; it holds strings",
+            b'M' | b'm' => "plain numbers; it holds dates or time deltas",
+            _ => "an array of real numbers",
+        };
+        return Err(invalid(what, format!("an array of dtype {dtype}"), why));
+    }
+    let conv = np.call_method1("asarray", (raw, "float64")).map_err(|e| {
+        invalid(
+            what,
+            "an array",
+            &format!("convertible to float64 ({})", e.value(py)),
+        )
+    })?;
+    conv.cast_into::<PyUntypedArray>()
+        .map_err(|_| invalid(what, "an array", "convertible to float64"))
+}
+
+/// Shorten long reprs in messages.
+fn short(s: &str) -> String {
+    if s.chars().count() > 60 {
+        let head: String = s.chars().take(57).collect();
+        format!("{head}...")
+    } else {
+        s.to_string()
+    }
+}
+
+/// A shape as Python prints it: `(3,)`, `(3, 2)`, `()`.
+pub fn shape_str(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        s => format!(
+            "({})",
+            s.iter()
+                .map(|n| n.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// A fresh 1-D numpy array holding a copy of `v`.
+pub fn array1<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, v)
+}
+
+/// A fresh C-ordered 2-D numpy array from any nalgebra matrix.
+pub fn matrix<'py, R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    py: Python<'py>,
+    m: &Matrix<f64, R, C, S>,
+) -> Bound<'py, PyArray2<f64>> {
+    Array2::from_shape_fn((m.nrows(), m.ncols()), |(i, j)| m[(i, j)]).into_pyarray(py)
+}
+
+/// A fresh `(n, k)` numpy array whose column j is `cols[j]` (all of length n).
+pub fn stack_columns<'py>(py: Python<'py>, cols: &[&[f64]]) -> Bound<'py, PyArray2<f64>> {
+    let n = cols.first().map_or(0, |c| c.len());
+    Array2::from_shape_fn((n, cols.len()), |(i, j)| cols[j][i]).into_pyarray(py)
+}
