@@ -1,7 +1,6 @@
 //! Road-load figures against Gaussian theory, the Eisenmann table of
 //! reference/fuel_damage.md §3.2, and a spatial (aggregate-force) case worked by hand.
 
-
 use busdyn_core::BusdynError;
 use busdyn_core::metrics::road_load::{
     AxleLoadMetrics, eisenmann_factor, gaussian_eisenmann_n, spatial_damage_95,

@@ -337,7 +337,10 @@ fn describe_case(spec: &SweepSpec, case: &Case, e: BusdynError) -> BusdynError {
             }
         })
         .collect();
-    BusdynError::InCase { case: coords.join(", "), error: Box::new(e) }
+    BusdynError::InCase {
+        case: coords.join(", "),
+        error: Box::new(e),
+    }
 }
 
 /// Expand the grid into cases and build the distinct roads they need.
