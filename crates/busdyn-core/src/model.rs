@@ -138,6 +138,12 @@ pub struct Model {
     pub b1: Mat12x2,
     /// Inverse mass matrix (diagonal).
     pub mass_inv: Mat6,
+    /// Lower half of A, so that q̈ = acc_state·x + acc_input·u + acc_rate·u̇ in one product.
+    acc_state: SMatrix<f64, NQ, NX>,
+    /// Lower half of B0.
+    acc_input: SMatrix<f64, NQ, NU>,
+    /// Lower half of B1.
+    acc_rate: SMatrix<f64, NQ, NU>,
     /// Static tyre loads [front, rear], N.
     pub static_loads: [f64; 2],
 }
@@ -189,6 +195,9 @@ impl Model {
             b0,
             b1,
             mass_inv,
+            acc_state: a.fixed_rows::<NQ>(NQ).into_owned(),
+            acc_input: b0.fixed_rows::<NQ>(NQ).into_owned(),
+            acc_rate: b1.fixed_rows::<NQ>(NQ).into_owned(),
             static_loads: static_loads(&p),
         })
     }
@@ -202,12 +211,7 @@ impl Model {
     /// Accelerations q̈ = M⁻¹(F_k u + F_c u̇ − K q − C q̇), in q order.
     #[inline]
     pub fn accelerations(&self, x: &State, u: &Input, u_dot: &Input) -> Vec6 {
-        let q = x.fixed_rows::<NQ>(0);
-        let v = x.fixed_rows::<NQ>(NQ);
-        self.mass_inv
-            * (self.input_stiffness * u + self.input_damping * u_dot
-                - self.stiffness * q
-                - self.damping * v)
+        self.acc_state * x + self.acc_input * u + self.acc_rate * u_dot
     }
 
     /// Total tyre loads [front, rear], N: `Z = Z_st + c_t (ζ − z_axle) + b_t (ζ̇ − ż_axle)`.

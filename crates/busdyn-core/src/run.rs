@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{BusdynError, Result};
 use crate::excitation::{SampledInput, WheelPath};
-use crate::model::{Input, Model, NQ, State, dof};
+use crate::model::{Input, Model, NQ, State, Vec6, dof};
 use crate::params::{BusParams, G};
 use crate::road::Profile;
 use crate::solver::{SolverConfig, SolverStats};
@@ -280,47 +280,60 @@ impl Response {
     pub fn from_states(model: &Model, input: &SampledInput, states: &[State]) -> Self {
         let p = &model.params;
         let n = states.len();
-        let z = || vec![0.0; n];
-        let mut r = Self {
-            t_s: z(),
-            road_m: [z(), z()],
-            road_rate_m_s: [z(), z()],
-            displacement: std::array::from_fn(|_| z()),
-            velocity: std::array::from_fn(|_| z()),
-            acceleration: std::array::from_fn(|_| z()),
-            tyre_load_n: [z(), z()],
-            tyre_deflection_m: [z(), z()],
-            suspension_deflection_m: [z(), z()],
-            suspension_force_n: [z(), z()],
-            contact_force_n: z(),
-        };
+        let rates: Vec<Input> = (0..n).map(|k| input.rate(k)).collect();
+        let u = &input.samples[..n];
+        let acc: Vec<Vec6> = states
+            .iter()
+            .zip(u)
+            .zip(&rates)
+            .map(|((x, u), r)| model.accelerations(x, u, r))
+            .collect();
+        // One pass per column over plain slices: the compiler inlines each closure and drops
+        // the bounds checks, which a per-sample loop writing 32 vectors cannot.
+        fn column<F: Fn(&State, &Input, &Input, &Vec6) -> f64>(
+            s: &[State],
+            u: &[Input],
+            r: &[Input],
+            a: &[Vec6],
+            f: F,
+        ) -> Vec<f64> {
+            s.iter()
+                .zip(u)
+                .zip(r)
+                .zip(a)
+                .map(|(((x, u), r), a)| f(x, u, r, a))
+                .collect()
+        }
+        let c =
+            |f: &dyn Fn(&State, &Input, &Input, &Vec6) -> f64| column(states, u, &rates, &acc, f);
         let axle = [dof::FRONT_AXLE, dof::REAR_AXLE];
         let arm = [p.a, -p.b];
         let (cs, bs) = ([p.c_fa, p.c_ra], [p.b_fa, p.b_ra]);
-        for (k, x) in states.iter().enumerate() {
-            let u = input.samples[k];
-            let ud = input.rate(k);
-            let acc = model.accelerations(x, &u, &ud);
-            let loads = model.tyre_loads(x, &u, &ud);
-            r.t_s[k] = k as f64 * input.step_s;
-            for j in 0..NQ {
-                r.displacement[j][k] = x[j];
-                r.velocity[j][k] = x[NQ + j];
-                r.acceleration[j][k] = acc[j];
-            }
-            for i in 0..2 {
-                r.road_m[i][k] = u[i];
-                r.road_rate_m_s[i][k] = ud[i];
-                r.tyre_load_n[i][k] = loads[i];
-                r.tyre_deflection_m[i][k] = u[i] - x[axle[i]];
-                let d = x[dof::BODY] + arm[i] * x[dof::PITCH] - x[axle[i]];
-                let dv = x[NQ + dof::BODY] + arm[i] * x[NQ + dof::PITCH] - x[NQ + axle[i]];
-                r.suspension_deflection_m[i][k] = d;
-                r.suspension_force_n[i][k] = cs[i] * d + bs[i] * dv;
-            }
-            r.contact_force_n[k] = p.m_d * (G + acc[dof::DRIVER]);
+        let (ct, bt, st) = ([p.c_ft, p.c_rt], [p.b_ft, p.b_rt], model.static_loads);
+        let defl = move |x: &State, i: usize| x[dof::BODY] + arm[i] * x[dof::PITCH] - x[axle[i]];
+        let rate = move |x: &State, i: usize| {
+            x[NQ + dof::BODY] + arm[i] * x[NQ + dof::PITCH] - x[NQ + axle[i]]
+        };
+        let h = input.step_s;
+        Self {
+            t_s: (0..n).map(|k| k as f64 * h).collect(),
+            road_m: std::array::from_fn(|i| u.iter().map(|v| v[i]).collect()),
+            road_rate_m_s: std::array::from_fn(|i| rates.iter().map(|v| v[i]).collect()),
+            displacement: std::array::from_fn(|j| states.iter().map(|x| x[j]).collect()),
+            velocity: std::array::from_fn(|j| states.iter().map(|x| x[NQ + j]).collect()),
+            acceleration: std::array::from_fn(|j| acc.iter().map(|a| a[j]).collect()),
+            tyre_load_n: std::array::from_fn(|i| {
+                c(&|x, u, r, _| {
+                    st[i] + ct[i] * (u[i] - x[axle[i]]) + bt[i] * (r[i] - x[NQ + axle[i]])
+                })
+            }),
+            tyre_deflection_m: std::array::from_fn(|i| c(&|x, u, _, _| u[i] - x[axle[i]])),
+            suspension_deflection_m: std::array::from_fn(|i| c(&|x, _, _, _| defl(x, i))),
+            suspension_force_n: std::array::from_fn(|i| {
+                c(&|x, _, _, _| cs[i] * defl(x, i) + bs[i] * rate(x, i))
+            }),
+            contact_force_n: acc.iter().map(|a| p.m_d * (G + a[dof::DRIVER])).collect(),
         }
-        r
     }
 }
 
