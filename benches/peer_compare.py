@@ -64,7 +64,8 @@ def main() -> None:
     d = np.zeros((12, 2))
 
     def run_lsim() -> np.ndarray:
-        _, _, xs = lsim((a, b_shift, c, d), u, t, interp=True)
+        # busdyn starts from x = 0, i.e. x~(0) = -B1 u(0).
+        _, _, xs = lsim((a, b_shift, c, d), u, t, X0=-b1 @ u[0], interp=True)
         return xs + u @ b1.T
 
     t_lsim, x_lsim = best_of(run_lsim, 3)
@@ -90,7 +91,7 @@ def main() -> None:
     print(f"machine: {platform.machine()} {platform.processor() or ''} python {platform.python_version()} "
           f"numpy {np.__version__} scipy {scipy.__version__} busdyn {busdyn.__version__}")
     print(f"work: nominal run, {len(t)} samples, 12 states, 2 inputs (max |x| {scale:.3e})")
-    print(f"{'method':<34} {'time':>12} {'busdyn speed-up':>16} {'max |dx| vs busdyn':>20}")
+    print(f"{'method':<34} {'time':>12} {'time / busdyn':>16} {'max |dx| vs busdyn':>20}")
     print(f"{'busdyn.simulate (exact)':<34} {t_busdyn * 1e3:>9.3f} ms {'1x':>16} {'-':>20}")
     print(f"{'busdyn.simulate (dopri5)':<34} {t_busdyn_dp * 1e3:>9.3f} ms {t_busdyn_dp / t_busdyn:>15.1f}x {'-':>20}")
     print(f"{'scipy.signal.lsim (FOH)':<34} {t_lsim * 1e3:>9.3f} ms {t_lsim / t_busdyn:>15.0f}x {err_lsim:>20.2e}")
