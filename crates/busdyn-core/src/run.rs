@@ -3,6 +3,7 @@
 
 use std::str::FromStr;
 
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{BusdynError, Result};
@@ -319,9 +320,9 @@ impl Response {
             t_s: (0..n).map(|k| k as f64 * h).collect(),
             road_m: std::array::from_fn(|i| u.iter().map(|v| v[i]).collect()),
             road_rate_m_s: std::array::from_fn(|i| rates.iter().map(|v| v[i]).collect()),
-            displacement: std::array::from_fn(|j| states.iter().map(|x| x[j]).collect()),
-            velocity: std::array::from_fn(|j| states.iter().map(|x| x[NQ + j]).collect()),
-            acceleration: std::array::from_fn(|j| acc.iter().map(|a| a[j]).collect()),
+            displacement: transpose(states, 0),
+            velocity: transpose(states, NQ),
+            acceleration: transpose(&acc, 0),
             tyre_load_n: std::array::from_fn(|i| {
                 c(&|x, u, r, _| {
                     st[i] + ct[i] * (u[i] - x[axle[i]]) + bt[i] * (r[i] - x[NQ + axle[i]])
@@ -335,6 +336,19 @@ impl Response {
             contact_force_n: acc.iter().map(|a| p.m_d * (G + a[dof::DRIVER])).collect(),
         }
     }
+}
+
+/// Components `offset..offset + 6` of a sequence of vectors as six columns, in cache-sized
+/// blocks so each block of vectors is read once for all six columns.
+fn transpose<const R: usize>(v: &[SVector<f64, R>], offset: usize) -> [Vec<f64>; NQ] {
+    const BLOCK: usize = 512;
+    let mut cols: [Vec<f64>; NQ] = std::array::from_fn(|_| Vec::with_capacity(v.len()));
+    for chunk in v.chunks(BLOCK) {
+        for (j, col) in cols.iter_mut().enumerate() {
+            col.extend(chunk.iter().map(|x| x[offset + j]));
+        }
+    }
+    cols
 }
 
 /// The result of [`simulate`].
