@@ -231,7 +231,7 @@ fn print_summary(sim: &Simulation, m: &RunMetrics, road: &str) {
         c.aw, c.comfort_label
     );
     let labels: Vec<String> = c.comfort_labels.iter().map(|l| l.to_string()).collect();
-    println!("  Annex C ranges holding it {}", labels.join(" / "));
+    println!("  Annex C ranges holding it: {}", labels.join(" / "));
     println!("  a_w (frequency domain)   {:.4} m/s^2", c.aw_freq);
     println!("  VDV                      {:.4} m/s^1.75", c.vdv);
     println!("  MTVV (1 s)               {:.4} m/s^2", c.mtvv);
