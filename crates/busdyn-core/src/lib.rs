@@ -5,6 +5,7 @@
 //! [`run::Response`]; [`metrics`] turn responses into comfort and road-load figures.
 
 pub mod assessment;
+mod csv_table;
 pub mod error;
 pub mod excitation;
 pub mod metrics;

@@ -234,40 +234,19 @@ impl PySimulation {
     /// Displacements q, shape (n_samples, 6), m (pitch in rad).
     #[getter]
     fn displacement<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let cols: Vec<&[f64]> = self
-            .sim
-            .response
-            .displacement
-            .iter()
-            .map(|v| v.as_slice())
-            .collect();
-        stack_columns(py, &cols)
+        stack_vecs(py, &self.sim.response.displacement)
     }
 
     /// Velocities dq/dt, shape (n_samples, 6), m/s (pitch rate in rad/s).
     #[getter]
     fn velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let cols: Vec<&[f64]> = self
-            .sim
-            .response
-            .velocity
-            .iter()
-            .map(|v| v.as_slice())
-            .collect();
-        stack_columns(py, &cols)
+        stack_vecs(py, &self.sim.response.velocity)
     }
 
     /// Accelerations, shape (n_samples, 6), m/s^2 (pitch in rad/s^2).
     #[getter]
     fn acceleration<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let cols: Vec<&[f64]> = self
-            .sim
-            .response
-            .acceleration
-            .iter()
-            .map(|v| v.as_slice())
-            .collect();
-        stack_columns(py, &cols)
+        stack_vecs(py, &self.sim.response.acceleration)
     }
 
     /// Road elevation under the (front, rear) wheel, shape (n_samples, 2), m — the input u.
@@ -397,4 +376,10 @@ impl PySimulation {
             self.road_description
         )
     }
+}
+
+/// Stack whole columns (one `Vec` per column) into a 2-D array.
+fn stack_vecs<'py>(py: Python<'py>, cols: &[Vec<f64>]) -> Bound<'py, PyArray2<f64>> {
+    let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
+    stack_columns(py, &refs)
 }
