@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use busdyn_core::assessment::RunMetrics;
 use busdyn_core::paper;
 use busdyn_core::sweep::{
-    Axis, ColumnData, RoadSource, RoadSpec, SweepResult, SweepSpec, ValueMode, paper_axes,
+    Axis, ColumnData, RoadSource, RoadSpec, SweepResult, SweepSpec, Target, ValueMode, paper_axes,
     run_sweep,
 };
 use busdyn_core::{BusdynError, Result};
@@ -112,11 +112,21 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         "busdyn sweep: {total} cases on {threads} thread(s) in {secs:.3} s ({:.0} runs/s)",
         total as f64 / secs
     );
-    println!("road: {road_label}");
+    let varies = |t: Target| spec.axes.iter().any(|a| a.target == t);
+    if varies(Target::Seed) || varies(Target::Class) {
+        println!("road: {road_label}; rebuilt per case with the grid's seed/class");
+    } else {
+        println!("road: {road_label}");
+    }
     let r = &spec.run;
+    let speed = if varies(Target::Speed) {
+        "speed from the grid".to_string()
+    } else {
+        format!("{} km/h", r.speed_kmh)
+    };
     println!(
-        "run: {} km/h, {} s, dt {} s, solver {}",
-        r.speed_kmh, r.duration_s, r.dt_s, r.solver.kind
+        "run: {speed}, {} s, dt {} s, solver {}",
+        r.duration_s, r.dt_s, r.solver.kind
     );
     println!();
     match paper_grid(&result) {
@@ -332,16 +342,27 @@ fn print_rows(r: &SweepResult) {
             .contains(&n)
     };
     let shown: Vec<&(String, ColumnData)> = cols.iter().filter(|(n, _)| keep(n)).collect();
-    for (n, _) in &shown {
-        print!("{n:>14}");
+    // Text columns (comfort labels, classes) as wide as their longest entry.
+    let width = |(n, c): &(String, ColumnData)| match c {
+        ColumnData::Number(_) => 12.max(n.len()),
+        ColumnData::Text(v) => v
+            .iter()
+            .map(String::len)
+            .chain([n.len()])
+            .max()
+            .unwrap_or(0),
+    };
+    for col in &shown {
+        print!("  {:>w$}", col.0, w = width(col));
     }
     println!();
     let limit = 200;
     for i in 0..r.cases.len().min(limit) {
-        for (_, c) in &shown {
-            match c {
-                ColumnData::Number(v) => print!("{:>14.5}", v[i]),
-                ColumnData::Text(v) => print!("{:>14}", truncate(&v[i], 13)),
+        for col in &shown {
+            let w = width(col);
+            match &col.1 {
+                ColumnData::Number(v) => print!("  {:>w$.5}", v[i]),
+                ColumnData::Text(v) => print!("  {:>w$}", v[i]),
             }
         }
         println!();
@@ -349,10 +370,6 @@ fn print_rows(r: &SweepResult) {
     if r.cases.len() > limit {
         println!("... {} more rows (see --out)", r.cases.len() - limit);
     }
-}
-
-fn truncate(s: &str, n: usize) -> String {
-    s.chars().take(n).collect()
 }
 
 /// Every case as CSV: one header with unit-bearing names, one row per case.
