@@ -284,7 +284,7 @@ def test_sweep_returns_equal_length_columns_for_pandas() -> None:
         assert isinstance(col, np.ndarray) and col.shape == (n,), name
     assert table["comfort"].dtype.kind == "U"
     assert list(table["stiffness_pct"]) == [-50.0, 0.0, 50.0]
-    np.testing.assert_allclose(table["c_fa_N_m"], [175_000.0, 350_000.0, 525_000.0])
+    np.testing.assert_allclose(table["c_fa_n_m"], [175_000.0, 350_000.0, 525_000.0])
     assert np.all(np.diff(table["aw_m_s2"]) > 0)
     nominal = busdyn.simulate(duration=2.0).metrics()
     assert table["aw_m_s2"][1] == nominal["comfort"]["aw"]

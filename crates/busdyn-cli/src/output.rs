@@ -39,9 +39,11 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
     })
 }
 
-/// CSV text of named columns of equal length.
-pub fn columns_csv(names: &[String], columns: &[&[f64]]) -> Vec<u8> {
-    let mut w = csv::Writer::from_writer(Vec::new());
+/// CSV text of named columns of equal length, after a `# comment` line (readers of busdyn's
+/// CSV files skip `#` lines) that says where the numbers came from.
+pub fn columns_csv(comment: &str, names: &[String], columns: &[&[f64]]) -> Vec<u8> {
+    let mut buf = comment_line(comment);
+    let mut w = csv::Writer::from_writer(std::mem::take(&mut buf));
     w.write_record(names).expect("in-memory write");
     let n = columns.first().map_or(0, |c| c.len());
     let mut row: Vec<String> = Vec::with_capacity(columns.len());
@@ -51,4 +53,12 @@ pub fn columns_csv(names: &[String], columns: &[&[f64]]) -> Vec<u8> {
         w.write_record(&row).expect("in-memory write");
     }
     w.into_inner().expect("in-memory buffer")
+}
+
+/// `# text` lines, one per line of `text`.
+pub fn comment_line(text: &str) -> Vec<u8> {
+    text.lines()
+        .map(|l| format!("# {l}\n"))
+        .collect::<String>()
+        .into_bytes()
 }

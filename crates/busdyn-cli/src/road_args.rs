@@ -27,43 +27,75 @@ pub struct RoadArgs {
         allow_negative_numbers = true
     )]
     pub gd_n0: Option<f64>,
-    /// Waviness w of the synthetic road.
-    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
-    pub waviness: f64,
-    /// Seed of the synthetic road.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Length of the synthetic road, m.
-    #[arg(long, default_value_t = 250.0, allow_negative_numbers = true)]
-    pub length: f64,
-    /// Point spacing of the synthetic road, m.
-    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
-    pub spacing: f64,
+    /// Waviness w of the synthetic road [default: 2].
+    #[arg(long, allow_negative_numbers = true)]
+    pub waviness: Option<f64>,
+    /// Seed of the synthetic road [default: 1].
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Length of the synthetic road, m [default: 250].
+    #[arg(long, allow_negative_numbers = true)]
+    pub length: Option<f64>,
+    /// Point spacing of the synthetic road, m [default: 0.05].
+    #[arg(long, allow_negative_numbers = true)]
+    pub spacing: Option<f64>,
     /// Add a cosine bump of this height, m (negative: a pothole).
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub bump_height: Option<f64>,
-    /// Bump base length, m.
-    #[arg(
-        long,
-        value_name = "M",
-        default_value_t = 8.0,
-        allow_negative_numbers = true
-    )]
-    pub bump_length: f64,
-    /// Bump centre along the profile, m.
-    #[arg(
-        long,
-        value_name = "M",
-        default_value_t = 80.0,
-        allow_negative_numbers = true
-    )]
-    pub bump_at: f64,
+    /// Bump base length, m [default: 8].
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub bump_length: Option<f64>,
+    /// Bump centre along the profile, m [default: 80].
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub bump_at: Option<f64>,
     /// Moving-average band-pass SHORT,LONG wavelengths in m (the paper: 0.74,44.44).
     #[arg(long, value_name = "SHORT,LONG")]
     pub bandpass: Option<String>,
 }
 
 impl RoadArgs {
+    /// Options that only shape a synthetic road or a bump must not be given without one: they
+    /// would be silently ignored.
+    pub fn check_applicable(&self) -> Result<()> {
+        let synthetic = self.class.is_some() || self.gd_n0.is_some();
+        let unused = [
+            ("--waviness", self.waviness.is_some()),
+            ("--seed", self.seed.is_some()),
+            ("--length", self.length.is_some()),
+            ("--spacing", self.spacing.is_some()),
+        ];
+        if let Some((flag, _)) = unused.iter().find(|(_, given)| *given && !synthetic) {
+            return Err(BusdynError::invalid(
+                flag.to_string(),
+                "given",
+                "only together with a synthetic road (--class or --gd-n0)",
+            ));
+        }
+        let bump_shape = [
+            ("--bump-length", self.bump_length.is_some()),
+            ("--bump-at", self.bump_at.is_some()),
+        ];
+        if let Some((flag, _)) = bump_shape
+            .iter()
+            .find(|(_, given)| *given && self.bump_height.is_none())
+        {
+            return Err(BusdynError::invalid(
+                flag.to_string(),
+                "given",
+                "only together with --bump-height",
+            ));
+        }
+        Ok(())
+    }
+
+    fn bump(&self) -> Option<Bump> {
+        self.bump_height.map(|h| Bump {
+            height_m: h,
+            length_m: self.bump_length.unwrap_or(8.0),
+            center_m: self.bump_at.unwrap_or(80.0),
+        })
+    }
+
     /// True when no option changes the default road.
     pub fn is_default(&self) -> bool {
         self.road.is_none()
@@ -90,11 +122,7 @@ impl RoadArgs {
             .map(str::parse::<RoadClass>)
             .transpose()?;
         let iso = self.iso()?;
-        let bump = self.bump_height.map(|h| Bump {
-            height_m: h,
-            length_m: self.bump_length,
-            center_m: self.bump_at,
-        });
+        let bump = self.bump();
         let bandpass = self.bandpass.as_deref().map(parse_bandpass).transpose()?;
         Ok(Some(RoadSpec {
             iso,
@@ -111,15 +139,22 @@ impl RoadArgs {
             (None, Some(g)) => g,
             (None, None) => RoadClass::A.gd_n0(),
         };
-        let mut iso = Iso8608::class(RoadClass::A, self.length, self.spacing, self.seed);
+        let spacing = self.spacing.unwrap_or(0.05);
+        let mut iso = Iso8608::class(
+            RoadClass::A,
+            self.length.unwrap_or(250.0),
+            spacing,
+            self.seed.unwrap_or(1),
+        );
         iso.gd_n0 = gd;
-        iso.waviness = self.waviness;
-        iso.n_max = iso.n_max.min(0.5 / self.spacing);
+        iso.waviness = self.waviness.unwrap_or(2.0);
+        iso.n_max = iso.n_max.min(0.5 / spacing);
         Ok(iso)
     }
 
     /// Build the profile these options describe.
     pub fn build(&self) -> Result<Profile> {
+        self.check_applicable()?;
         let mut p = if let Some(path) = &self.road {
             let text = std::fs::read_to_string(path).map_err(|e| BusdynError::Io {
                 action: "read".into(),
@@ -132,13 +167,8 @@ impl RoadArgs {
         } else {
             road::default_road().clone()
         };
-        if let Some(h) = self.bump_height {
-            p = Bump {
-                height_m: h,
-                length_m: self.bump_length,
-                center_m: self.bump_at,
-            }
-            .apply(&p)?;
+        if let Some(b) = self.bump() {
+            p = b.apply(&p)?;
         }
         if let Some(spec) = &self.bandpass {
             p = parse_bandpass(spec)?.apply(&p)?;

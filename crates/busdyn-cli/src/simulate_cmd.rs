@@ -136,11 +136,33 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         print!("{}", params.to_toml_string());
         println!();
     }
+    let road_label = a.road.describe(&road);
+    let comment = format!(
+        "busdyn simulate: {road_label}; {} km/h, {} s, dt {} s, solver {}",
+        cfg.speed_kmh, cfg.duration_s, cfg.dt_s, cfg.solver.kind
+    );
+    // Time histories first: they exist even when a metric cannot be computed for this run.
+    if let Some(path) = &a.out {
+        let cols = sim.response.columns();
+        let names: Vec<String> = cols.iter().map(|c| c.name.clone()).collect();
+        let values: Vec<&[f64]> = cols.iter().map(|c| c.values).collect();
+        write_atomically(path, &columns_csv(&comment, &names, &values))?;
+        println!(
+            "wrote {} samples x {} columns to {}",
+            sim.response.len(),
+            names.len(),
+            path.display()
+        );
+    }
+    if let Some(path) = &a.psd {
+        write_atomically(path, &psd_csv(&sim, &comment)?)?;
+        println!("wrote PSDs to {}", path.display());
+    }
     let metrics = RunMetrics::of_response(&sim.model, &sim.run, &sim.response)?;
-    print_summary(&sim, &metrics, &a.road.describe(&road));
+    print_summary(&sim, &metrics, &road_label);
     if let Some(path) = &a.metrics_json {
         let json = serde_json::json!({
-            "road": a.road.describe(&road),
+            "road": road_label,
             "run": sim.run,
             "static_loads_n": sim.model.static_loads,
             "metrics": metrics,
@@ -153,22 +175,6 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
                 .as_bytes(),
         )?;
         println!("wrote metrics to {}", path.display());
-    }
-    if let Some(path) = &a.psd {
-        write_atomically(path, &psd_csv(&sim)?)?;
-        println!("wrote PSDs to {}", path.display());
-    }
-    if let Some(path) = &a.out {
-        let cols = sim.response.columns();
-        let names: Vec<String> = cols.iter().map(|c| c.name.clone()).collect();
-        let values: Vec<&[f64]> = cols.iter().map(|c| c.values).collect();
-        write_atomically(path, &columns_csv(&names, &values))?;
-        println!(
-            "wrote {} samples x {} columns to {}",
-            sim.response.len(),
-            names.len(),
-            path.display()
-        );
     }
     Ok(())
 }
@@ -269,8 +275,9 @@ fn print_summary(sim: &Simulation, m: &RunMetrics, road: &str) {
     println!("{:<26} {:>10.0} {:>10.0}", "min Z, N", f.min_n, re.min_n);
     println!("{:<26} {:>10.0} {:>10.0}", "max Z, N", f.max_n, re.max_n);
     println!(
-        "spatial damage factor (95th pct aggregate force, n = 4): {:.4}",
+        "spatial damage factor (95th pct aggregate force, n = 4): {}",
         m.spatial_damage_95
+            .map_or("n/a".to_string(), |v| format!("{v:.4}"))
     );
     println!(
         "driver-seat contact force: min {:.1} N",
@@ -285,7 +292,7 @@ fn print_summary(sim: &Simulation, m: &RunMetrics, road: &str) {
     }
 }
 
-fn psd_csv(sim: &Simulation) -> Result<Vec<u8>> {
+fn psd_csv(sim: &Simulation, comment: &str) -> Result<Vec<u8>> {
     let r = &sim.response;
     let fs = 1.0 / sim.run.dt_s;
     let cfg = WelchConfig::matlab_default(r.len());
@@ -307,6 +314,7 @@ fn psd_csv(sim: &Simulation) -> Result<Vec<u8>> {
     ]
     .map(String::from);
     Ok(columns_csv(
+        comment,
         &names,
         &[
             &driver.freq_hz,

@@ -53,6 +53,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
     let params = a.params.load()?;
+    a.road.check_applicable()?;
     let road_label;
     let road = if a.road.is_default() {
         road_label = busdyn_core::road::DEFAULT_ROAD_LABEL.to_string();
@@ -134,7 +135,10 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         None => print_rows(&result),
     }
     if let Some(path) = &a.out {
-        write_atomically(path, &result_csv(&result))?;
+        write_atomically(
+            path,
+            &result_csv(&result, &format!("busdyn sweep: road: {road_label}")),
+        )?;
         println!("\nwrote {} rows to {}", result.cases.len(), path.display());
     }
     if let Some(dir) = &a.plot {
@@ -373,9 +377,9 @@ fn print_rows(r: &SweepResult) {
 }
 
 /// Every case as CSV: one header with unit-bearing names, one row per case.
-pub fn result_csv(r: &SweepResult) -> Vec<u8> {
+pub fn result_csv(r: &SweepResult, comment: &str) -> Vec<u8> {
     let cols = r.columns();
-    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut w = csv::Writer::from_writer(crate::output::comment_line(comment));
     w.write_record(cols.iter().map(|(n, _)| n.as_str()))
         .expect("in-memory write");
     for i in 0..r.cases.len() {

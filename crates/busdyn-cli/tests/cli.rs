@@ -35,7 +35,14 @@ fn simulate_runs_on_embedded_defaults_and_writes_csv() {
     assert!(s.contains("synthetic stand-in"), "{s}");
     assert!(s.contains("64104.5") && s.contains("108547.6"), "{s}");
     let csv = std::fs::read_to_string(&out).unwrap();
-    let header = csv.lines().next().unwrap();
+    // The first line says where the numbers came from; readers skip `#` lines.
+    assert!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .starts_with("# busdyn simulate: default road (synthetic stand-in")
+    );
+    let header = csv.lines().nth(1).unwrap();
     for col in [
         "t_s",
         "acc_driver_m_s2",
@@ -49,7 +56,7 @@ fn simulate_runs_on_embedded_defaults_and_writes_csv() {
             "missing {col} in {header}"
         );
     }
-    assert_eq!(csv.lines().count(), 7002);
+    assert_eq!(csv.lines().count(), 7003);
 }
 
 #[test]
@@ -92,6 +99,18 @@ fn bad_run_options_are_reported() {
     );
     assert_fails(&["simulate", "--class", "Q"], &["A, B, C"]);
     assert_fails(&["simulate", "--bandpass", "3"], &["SHORT,LONG"]);
+    assert_fails(
+        &["simulate", "--length", "nan"],
+        &["--length", "--class or --gd-n0"],
+    );
+    assert_fails(
+        &["simulate", "--bump-at", "60"],
+        &["--bump-at", "--bump-height"],
+    );
+    assert_fails(
+        &["simulate", "--front-start", "0"],
+        &["front-wheel start", "at least 5.650 m"],
+    );
 }
 
 #[test]
@@ -120,6 +139,24 @@ fn a_failed_run_leaves_an_existing_output_untouched() {
     let o = busdyn(&["simulate", "--out", "/no/such/dir/x.csv"]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
+}
+
+#[test]
+fn time_histories_are_written_even_when_a_metric_cannot_be_computed() {
+    // 200 Hz is below the Wk filter's 250 Hz minimum: the run is fine, its comfort metric not.
+    let out = tmp("coarse.csv");
+    let o = busdyn(&["simulate", "--dt", "0.005", "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("250 Hz"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 1403);
+    // A run shorter than the wheelbase delay has no spatial damage factor, and says so.
+    let o = busdyn(&["simulate", "--speed", "10", "--duration", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("spatial damage factor unavailable"),
+        "{}",
+        stdout(&o)
+    );
 }
 
 #[test]
@@ -168,13 +205,14 @@ fn sweep_prints_the_papers_tables_and_writes_rows_and_plots() {
         assert!(s.contains(needle), "'{needle}' missing:\n{s}");
     }
     let csv = std::fs::read_to_string(&out).unwrap();
-    assert_eq!(csv.lines().count(), 26);
+    assert_eq!(csv.lines().count(), 27);
+    assert!(csv.lines().next().unwrap().contains("synthetic stand-in"));
+    let header = csv.lines().nth(1).unwrap();
     assert!(
-        csv.lines().next().unwrap().starts_with(
-            "case,stiffness_pct,damping_pct,c_fa_N_m,c_ra_N_m,b_fa_N_s_m,b_ra_N_s_m,aw_m_s2"
+        header.starts_with(
+            "case,stiffness_pct,damping_pct,c_fa_n_m,c_ra_n_m,b_fa_n_s_m,b_ra_n_s_m,aw_m_s2"
         ),
-        "{}",
-        csv.lines().next().unwrap()
+        "{header}"
     );
     for stem in ["aw", "dlc_front", "dlc_rear", "cf_front", "cf_rear"] {
         for ext in ["svg", "png"] {
@@ -214,6 +252,21 @@ fn sweep_results_do_not_depend_on_the_thread_count() {
 #[test]
 fn bad_sweeps_are_reported() {
     assert_fails(&["sweep", "--threads", "0"], &["--threads", "at least 1"]);
+    assert_fails(
+        &["sweep", "--threads", "30000", "--steps", "2"],
+        &["threads", "1 to 1024"],
+    );
+    assert_fails(
+        &[
+            "sweep",
+            "--vary",
+            "stiffness=10",
+            "--vary",
+            "stiffness=-20,20",
+        ],
+        &["change different things"],
+    );
+    assert_fails(&["sweep", "--seed", "5"], &["--seed", "--class or --gd-n0"]);
     assert_fails(
         &["sweep", "--vary", "stifness=-50,50"],
         &["stifness", "stiffness", "c_fa", "speed_kmh"],

@@ -31,8 +31,9 @@ pub struct RunMetrics {
     pub front_axle_load: AxleLoadMetrics,
     /// Road-load figures of the rear axle.
     pub rear_axle_load: AxleLoadMetrics,
-    /// 95th-percentile aggregate-force (spatial) damage factor of both axles, exponent n.
-    pub spatial_damage_95: f64,
+    /// 95th-percentile aggregate-force (spatial) damage factor of both axles, exponent n;
+    /// `None` when the run is too short for the rear axle to reach where the front axle was.
+    pub spatial_damage_95: Option<f64>,
     /// Smallest driver–seat contact force m_d (g + z̈_d), N.
     pub seat_contact_min_n: f64,
     /// Fraction of samples with no driver–seat contact (force ≤ 0).
@@ -56,8 +57,10 @@ impl RunMetrics {
         let front_axle_load = AxleLoadMetrics::compute(tyre_load[0], st[0], n)?;
         let rear_axle_load = AxleLoadMetrics::compute(tyre_load[1], st[1], n)?;
         let delay = model.params.wheelbase() / run.speed_m_s();
+        // The loads are validated above, so the only failure left is a record shorter than the
+        // wheelbase delay, which leaves no road location both axles crossed.
         let spatial =
-            spatial_damage_95(tyre_load[0], st[0], tyre_load[1], st[1], run.dt_s, delay, n)?;
+            spatial_damage_95(tyre_load[0], st[0], tyre_load[1], st[1], run.dt_s, delay, n).ok();
         let m_d = model.params.m_d;
         let mut min_contact = f64::INFINITY;
         let mut lost = 0usize;
@@ -111,6 +114,9 @@ impl RunMetrics {
                     a.min_n
                 ));
             }
+        }
+        if self.spatial_damage_95.is_none() {
+            w.push("spatial damage factor unavailable: the run ends before the rear axle reaches the road the front axle crossed (lengthen the run or raise the speed)".to_string());
         }
         if self.seat_contact_loss_fraction > 0.0 {
             w.push(format!(

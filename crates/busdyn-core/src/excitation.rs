@@ -91,7 +91,18 @@ impl WheelPath {
         let need_to = s0 + self.speed_m_s * duration;
         // A relative slack absorbs round-off in V·T when the profile is exactly long enough.
         let slack = 1e-9 * need_to.abs().max(1.0);
-        if need_from < first - slack || need_to > last + slack {
+        if need_from < first - slack {
+            return Err(BusdynError::invalid(
+                "front-wheel start position (m)",
+                s0,
+                format!(
+                    "at least {:.3} m: the rear wheel, a wheelbase {} m behind, would start at {need_from:.3} m, before the profile's first point {first:.3} m",
+                    first + self.wheelbase_m,
+                    self.wheelbase_m
+                ),
+            ));
+        }
+        if need_to > last + slack {
             return Err(BusdynError::RoadTooShort {
                 needed_from_m: need_from,
                 needed_to_m: need_to,

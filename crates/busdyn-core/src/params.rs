@@ -78,6 +78,17 @@ pub enum ParamKind {
     Damping,
 }
 
+impl ParamInfo {
+    /// The unit as it appears in column names: lower case, `_` for spaces and `/`
+    /// (`N s/m` → `n_s_m`, `kg m^2` → `kg_m2`).
+    pub fn unit_tag(&self) -> String {
+        self.unit
+            .to_ascii_lowercase()
+            .replace([' ', '/'], "_")
+            .replace('^', "")
+    }
+}
+
 /// Name, unit, kind and meaning of one parameter.
 #[derive(Debug, Clone, Copy)]
 pub struct ParamInfo {

@@ -349,8 +349,13 @@ fn wheel_path_samples_each_wheel_at_its_position_and_checks_coverage() {
         ..path
     }
     .sample(&p, 0.01, 11)
-    .unwrap_err();
-    assert!(matches!(e, BusdynError::RoadTooShort { .. }));
+    .unwrap_err()
+    .to_string();
+    // The start is the problem, not the length: say where the rear wheel would be.
+    assert!(
+        e.contains("at least 5.650 m") && e.contains("-2.650 m"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -109,9 +109,26 @@ fn bad_axes_and_threads_are_rejected_clearly() {
         ..paper_spec()
     };
     let e = run_sweep(&spec, 1, None).unwrap_err().to_string();
-    assert!(e.contains("c_fa = -5") && e.contains("positive"), "{e}");
+    assert!(e.contains("c_fa_n_m = -5") && e.contains("positive"), "{e}");
     let e = run_sweep(&paper_spec(), 0, None).unwrap_err().to_string();
-    assert!(e.contains("threads") && e.contains("at least 1"), "{e}");
+    assert!(e.contains("threads") && e.contains("1 to 1024"), "{e}");
+    let e = run_sweep(&paper_spec(), 30_000, None)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("30000") && e.contains("1 to 1024"), "{e}");
+    // Two axes on the same parameter would silently override each other.
+    for (a, b) in [
+        ("stiffness=10", "stiffness=-20,20"),
+        ("stiffness=-50,50", "c_fa=abs:100000"),
+        ("speed_kmh=60", "speed=80"),
+    ] {
+        let spec = SweepSpec {
+            axes: vec![Axis::parse(a).unwrap(), Axis::parse(b).unwrap()],
+            ..paper_spec()
+        };
+        let e = run_sweep(&spec, 1, None).unwrap_err().to_string();
+        assert!(e.contains("change different things"), "{a} {b}: {e}");
+    }
     let fixed = SweepSpec {
         road: RoadSource::Fixed(road::default_road().clone()),
         axes: vec![Axis::parse("seed=1,2").unwrap()],
@@ -122,6 +139,34 @@ fn bad_axes_and_threads_are_rejected_clearly() {
             .unwrap_err()
             .to_string()
             .contains("synthetic road")
+    );
+}
+
+#[test]
+fn absolute_axes_name_their_unit() {
+    let spec = SweepSpec {
+        axes: vec![
+            Axis::parse("stiffness=abs:300000,400000").unwrap(),
+            Axis::parse("j_y=abs:1e5").unwrap(),
+        ],
+        ..paper_spec()
+    };
+    let names: Vec<String> = run_sweep(&spec, 2, None)
+        .unwrap()
+        .columns()
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect();
+    assert_eq!(
+        &names[..6],
+        [
+            "case",
+            "stiffness_n_m",
+            "j_y_kg_m2",
+            "c_fa_n_m",
+            "c_ra_n_m",
+            "aw_m_s2"
+        ]
     );
 }
 

@@ -179,9 +179,21 @@ impl WelchConfig {
                 format!("at least segment_len = {l}"),
             ));
         }
+        // Zero-padding beyond 2^26 points (512 MiB of spectrum) adds no information and would
+        // exhaust memory long before it finished.
+        if self.nfft > MAX_NFFT {
+            return Err(BusdynError::invalid(
+                "Welch nfft",
+                self.nfft,
+                format!("at most 2^26 = {MAX_NFFT}"),
+            ));
+        }
         Ok(())
     }
 }
+
+/// Largest FFT length Welch accepts.
+pub const MAX_NFFT: usize = 1 << 26;
 
 /// A one-sided power spectral density.
 #[derive(Debug, Clone, PartialEq, Serialize)]

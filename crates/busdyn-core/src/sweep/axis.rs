@@ -208,12 +208,19 @@ impl Axis {
         Ok(())
     }
 
-    /// The header label of this axis in result tables (`stiffness_pct`, `c_fa_n_m`, `speed_kmh`).
+    /// The header label of this axis in result tables (`stiffness_pct`, `c_fa_n_m` for absolute
+    /// values, `speed_kmh`).
     pub fn column_name(&self) -> String {
         match (&self.target, self.mode) {
             (Target::Params(_), ValueMode::Percent) => format!("{}_pct", self.name),
             (Target::Params(_), ValueMode::Scale) => format!("{}_scale", self.name),
-            (Target::Params(_), ValueMode::Absolute) => self.name.clone(),
+            (Target::Params(names), ValueMode::Absolute) => {
+                let unit = names
+                    .first()
+                    .and_then(|n| param_info(n))
+                    .map_or(String::new(), |p| p.unit_tag());
+                format!("{}_{unit}", self.name)
+            }
             (Target::Speed, _) => "speed_kmh".into(),
             (Target::Seed, _) => "seed".into(),
             (Target::Class, _) => "class".into(),

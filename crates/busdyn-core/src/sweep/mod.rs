@@ -22,6 +22,9 @@ use crate::params::BusParams;
 use crate::road::{Profile, RoadClass};
 use crate::run::RunConfig;
 
+/// Most worker threads a sweep starts (each has its own stack; more than the cores only waits).
+pub const MAX_THREADS: usize = 1024;
+
 /// What to sweep: a base vehicle, road and run, and the axes of the grid (first axis slowest).
 #[derive(Debug, Clone)]
 pub struct SweepSpec {
@@ -122,14 +125,12 @@ impl SweepResult {
             }
         }
         for n in varied {
-            let unit = crate::params::param_info(n)
-                .map_or("", |p| p.unit)
-                .replace([' ', '/'], "_")
-                .replace('^', "");
-            cols.push((
-                format!("{n}_{unit}"),
-                num(&|c| c.params.get(n).expect("known")),
-            ));
+            let unit = crate::params::param_info(n).map_or(String::new(), |p| p.unit_tag());
+            let name = format!("{n}_{unit}");
+            if cols.iter().any(|(c, _)| *c == name) {
+                continue; // an absolute axis on this parameter already holds its values
+            }
+            cols.push((name, num(&|c| c.params.get(n).expect("known"))));
         }
         let m = |f: fn(&RunMetrics) -> f64| {
             ColumnData::Number(self.cases.iter().map(|c| f(&c.metrics)).collect())
@@ -175,7 +176,10 @@ impl SweepResult {
                 "damage4_rear".to_string(),
                 m(|r| r.rear_axle_load.power_mean_factor),
             ),
-            ("spatial_damage95".to_string(), m(|r| r.spatial_damage_95)),
+            (
+                "spatial_damage95".to_string(),
+                m(|r| r.spatial_damage_95.unwrap_or(f64::NAN)),
+            ),
             (
                 "zero_load_fraction_front".to_string(),
                 m(|r| r.front_axle_load.zero_load_fraction),
@@ -223,8 +227,12 @@ pub fn run_sweep(
     threads: usize,
     progress: Option<&(dyn Fn() + Sync)>,
 ) -> Result<SweepResult> {
-    if threads == 0 {
-        return Err(BusdynError::invalid("threads", 0, "at least 1"));
+    if !(1..=MAX_THREADS).contains(&threads) {
+        return Err(BusdynError::invalid(
+            "threads",
+            threads,
+            format!("1 to {MAX_THREADS}"),
+        ));
     }
     if spec.axes.is_empty() {
         return Err(BusdynError::invalid(
@@ -235,7 +243,10 @@ pub fn run_sweep(
     }
     spec.run.validate()?;
     spec.params.validate()?;
+    check_distinct(&spec.axes)?;
     let (cases, roads) = prepare(spec)?;
+    // More workers than cases would only start idle threads.
+    let threads = threads.min(cases.len());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -279,6 +290,30 @@ pub fn run_sweep(
         axes: spec.axes.clone(),
         cases,
     })
+}
+
+/// Two axes may not change the same thing: the later one would silently override the earlier.
+fn check_distinct(axes: &[Axis]) -> Result<()> {
+    let touched = |a: &Axis| -> Vec<&'static str> {
+        match &a.target {
+            Target::Params(n) => n.clone(),
+            Target::Speed => vec!["speed_kmh"],
+            Target::Seed => vec!["seed"],
+            Target::Class => vec!["class"],
+        }
+    };
+    for (i, a) in axes.iter().enumerate() {
+        for b in &axes[..i] {
+            if let Some(t) = touched(a).into_iter().find(|t| touched(b).contains(t)) {
+                return Err(BusdynError::invalid(
+                    "sweep axes",
+                    format!("{} and {}", b.name, a.name),
+                    format!("axes that change different things (both change {t})"),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 fn varies_input(axes: &[Axis]) -> bool {
