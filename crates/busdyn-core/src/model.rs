@@ -239,6 +239,13 @@ impl Model {
 
     /// Static equilibrium for a constant road lift `u`: the q with K q = F_k u (velocities 0).
     pub fn static_deflection(&self, u: &Input) -> Result<Vec6> {
+        if !u.iter().all(|v| v.is_finite()) {
+            return Err(BusdynError::invalid(
+                "road lift (m)",
+                format!("{}, {}", u[0], u[1]),
+                "finite elevations",
+            ));
+        }
         let rhs = self.input_stiffness * u;
         self.stiffness
             .cholesky()

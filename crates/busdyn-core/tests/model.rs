@@ -266,3 +266,12 @@ fn rhs_is_the_corrected_equations_of_motion() {
     }
     assert!((m.driver_acceleration(&x) - acc[0]).abs() < 1e-12);
 }
+
+#[test]
+fn static_deflection_rejects_non_finite_lifts() {
+    let e = nominal()
+        .static_deflection(&Input::new(f64::NAN, 0.0))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("finite"), "{e}");
+}

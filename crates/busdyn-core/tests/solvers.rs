@@ -172,3 +172,30 @@ fn foh_closed_form_gammas_agree_with_block_method() {
     assert!((g0 - gamma0).abs().max() <= 1e-9 * gamma0.abs().max());
     assert!((g1 - gamma1).abs().max() <= 1e-7 * gamma1.abs().max());
 }
+
+#[test]
+fn solver_settings_are_checked() {
+    let ok = SolverConfig::of(SolverKind::Dopri5);
+    for bad in [
+        SolverConfig { atol: 1e300, ..ok },
+        SolverConfig { atol: 0.0, ..ok },
+        SolverConfig { rtol: 1.5, ..ok },
+        SolverConfig {
+            rtol: f64::NAN,
+            ..ok
+        },
+        SolverConfig {
+            rk4_substeps: 0,
+            ..ok
+        },
+    ] {
+        assert!(bad.validate().is_err(), "{bad:?}");
+    }
+    assert!(
+        "euler"
+            .parse::<SolverKind>()
+            .unwrap_err()
+            .to_string()
+            .contains("rk4, dopri5, exact")
+    );
+}

@@ -135,8 +135,14 @@ impl SolverConfig {
                 "a number in (0, 1)",
             ));
         }
-        if !(self.atol.is_finite() && self.atol > 0.0) {
-            return Err(BusdynError::invalid("atol", self.atol, "a positive number"));
+        if !(self.atol.is_finite() && self.atol > 0.0 && self.atol <= 1.0) {
+            // States are displacements (m, rad) and velocities: an atol above 1 turns error
+            // control off without saying so.
+            return Err(BusdynError::invalid(
+                "atol",
+                self.atol,
+                "a number in (0, 1] (state units: m, rad, m/s, rad/s)",
+            ));
         }
         Ok(())
     }
