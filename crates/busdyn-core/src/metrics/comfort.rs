@@ -202,7 +202,9 @@ pub struct ComfortMetrics {
     pub aw: f64,
     /// Weighted r.m.s. from the exact analog |W|² on the record's FFT grid
     /// ([`freq_domain::weighted_rms_freq`]); differs from `aw` by the filter's start-up
-    /// transient, its small design error and spectral leakage.
+    /// transient, its small design error, spectral leakage and — for a transient near the end of
+    /// the record — the weighted response's ringing after the record ends, which this route
+    /// counts and the time-domain a_w over T (the standard's definition) does not.
     pub aw_freq: f64,
     /// MTVV: maximum of the linear running r.m.s. with τ = 1 s.
     pub mtvv: f64,
