@@ -175,20 +175,6 @@ impl RoadArgs {
         }
         Ok(p)
     }
-
-    /// A one-line description for summaries; says when the synthetic default road is used.
-    pub fn describe(&self, p: &Profile) -> String {
-        if self.is_default() {
-            road::DEFAULT_ROAD_LABEL.to_string()
-        } else {
-            format!(
-                "{} ({} points, {:.2} m)",
-                p.source,
-                p.distance_m.len(),
-                p.length()
-            )
-        }
-    }
 }
 
 fn parse_bandpass(spec: &str) -> Result<MovingAverageBandPass> {
@@ -233,7 +219,7 @@ pub fn run(a: &RoadCmdArgs) -> Result<()> {
         )
     } else {
         let p = a.road.build()?;
-        let c = a.road.describe(&p);
+        let c = p.describe();
         (p, c)
     };
     let text = road::profile_to_csv_string(&p, &format!("busdyn road: {comment}"));

@@ -136,7 +136,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         print!("{}", params.to_toml_string());
         println!();
     }
-    let road_label = a.road.describe(&road);
+    let road_label = road.describe();
     let comment = format!(
         "busdyn simulate: {road_label}; {} km/h, {} s, dt {} s, solver {}",
         cfg.speed_kmh, cfg.duration_s, cfg.dt_s, cfg.solver.kind

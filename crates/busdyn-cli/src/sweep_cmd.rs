@@ -60,7 +60,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         RoadSource::Synthetic(RoadSpec::default_road())
     } else {
         let p = a.road.build()?;
-        road_label = a.road.describe(&p);
+        road_label = p.describe();
         match a.road.synthetic_spec()? {
             Some(spec) => RoadSource::Synthetic(spec),
             None => RoadSource::Fixed(p),

@@ -70,6 +70,13 @@ impl WheelPath {
     /// Sample both wheel inputs for `n` samples at step `h`; errors if a wheel leaves the profile
     /// and says how long the profile must be.
     pub fn sample(&self, road: &Profile, step_s: f64, n: usize) -> Result<SampledInput> {
+        if n < 2 {
+            return Err(BusdynError::invalid(
+                "number of time samples",
+                n,
+                "at least 2",
+            ));
+        }
         if !(self.speed_m_s.is_finite() && self.speed_m_s > 0.0) {
             return Err(BusdynError::invalid(
                 "speed (m/s)",

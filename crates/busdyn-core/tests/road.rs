@@ -373,3 +373,26 @@ fn cursor_reads_the_same_elevations_as_interpolation() {
         assert!((c.at(x) - want).abs() < 1e-15, "x = {x}");
     }
 }
+
+#[test]
+fn descriptions_flag_the_synthetic_default_road() {
+    assert!(default_road().describe().contains("synthetic stand-in"));
+    let p = Iso8608::class(RoadClass::B, 100.0, 0.05, 3)
+        .generate()
+        .unwrap();
+    assert_eq!(
+        p.describe(),
+        format!("{} (2001 points, 100.00 m)", p.source)
+    );
+    let path = WheelPath {
+        speed_m_s: 10.0,
+        wheelbase_m: 5.65,
+        front_start_m: None,
+    };
+    assert!(
+        path.sample(default_road(), 0.01, 1)
+            .unwrap_err()
+            .to_string()
+            .contains("at least 2")
+    );
+}

@@ -177,3 +177,46 @@ fn grid_ranges_are_inclusive() {
     assert_eq!(paper_axes(3).unwrap()[1].values, vec![-50.0, 0.0, 50.0]);
     assert!(paper_axes(1).is_err());
 }
+
+#[test]
+fn result_columns_hold_the_metrics_they_name() {
+    // Every metric column against the field of the case's RunMetrics it claims to be.
+    let res = run_sweep(&paper_spec(), 2, None).unwrap();
+    let cols = res.columns();
+    let col = |name: &str| match &cols
+        .iter()
+        .find(|(n, _)| n == name)
+        .unwrap_or_else(|| panic!("{name}"))
+        .1
+    {
+        busdyn_core::sweep::ColumnData::Number(v) => v.clone(),
+        busdyn_core::sweep::ColumnData::Text(_) => panic!("{name} is text"),
+    };
+    type Get = fn(&RunMetrics) -> f64;
+    let checks: [(&str, Get); 12] = [
+        ("aw_m_s2", |m| m.comfort.aw),
+        ("aw_freq_m_s2", |m| m.comfort.aw_freq),
+        ("vdv_m_s175", |m| m.comfort.vdv),
+        ("mtvv_m_s2", |m| m.comfort.mtvv),
+        ("dlc_front", |m| m.front_axle_load.dlc),
+        ("dlc_rear", |m| m.rear_axle_load.dlc),
+        ("cf_front", |m| m.front_axle_load.crest_factor),
+        ("cf_rear", |m| m.rear_axle_load.crest_factor),
+        ("eisenmann_rear", |m| m.rear_axle_load.eisenmann),
+        ("damage4_front", |m| m.front_axle_load.power_mean_factor),
+        ("seat_contact_min_n", |m| m.seat_contact_min_n),
+        ("driver_acc_rms_m_s2", |m| m.driver_acceleration.rms),
+    ];
+    for (name, get) in checks {
+        let v = col(name);
+        for (c, x) in res.cases.iter().zip(&v) {
+            assert_eq!(get(&c.metrics), *x, "{name}, case {}", c.index);
+        }
+    }
+    let stiff = col("stiffness_pct");
+    let c_ra = col("c_ra_n_m");
+    for (c, (s, k)) in res.cases.iter().zip(stiff.iter().zip(&c_ra)) {
+        assert_eq!(*k, 800_000.0 * (1.0 + s / 100.0));
+        assert_eq!(c.params.c_ra, *k);
+    }
+}

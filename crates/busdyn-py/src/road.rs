@@ -5,9 +5,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use busdyn_core::road::{
-    self, Bump, DEFAULT_ROAD_LABEL, Iso8608, MovingAverageBandPass, Profile, RoadClass, RoadSpec,
-};
+use busdyn_core::road::{self, Bump, Iso8608, MovingAverageBandPass, Profile, RoadClass, RoadSpec};
 use busdyn_core::sweep::RoadSource;
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -51,25 +49,6 @@ impl PyRoad {
                 Some(s) => RoadSource::Synthetic(s.clone()),
                 None => RoadSource::Fixed((*r.get().inner).clone()),
             },
-        }
-    }
-
-    /// True if this is the shipped default road unchanged.
-    pub fn is_default(p: &Profile) -> bool {
-        *p == *road::default_road()
-    }
-
-    /// The one-line description used in summaries (says when the synthetic default road is used).
-    pub fn describe(p: &Profile) -> String {
-        if Self::is_default(p) {
-            DEFAULT_ROAD_LABEL.to_string()
-        } else {
-            format!(
-                "{} ({} points, {:.2} m)",
-                p.source,
-                p.distance_m.len(),
-                p.length()
-            )
         }
     }
 }
@@ -279,7 +258,7 @@ impl PyRoad {
     /// A one-line description (names the synthetic default road as such).
     #[getter]
     fn description(&self) -> String {
-        Self::describe(&self.inner)
+        self.inner.describe()
     }
 
     /// Length covered, m.

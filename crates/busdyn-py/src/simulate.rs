@@ -87,7 +87,7 @@ pub fn simulate(
         atol,
         front_start,
     )?;
-    let road_description = PyRoad::describe(&profile);
+    let road_description = profile.describe();
     let sim = py.detach(move || core_simulate(&p, &profile, &run)).py()?;
     Ok(PySimulation::new(sim, road_description))
 }

@@ -91,6 +91,21 @@ impl Profile {
         Some(self.elevation_m[i] + t * (self.elevation_m[i + 1] - self.elevation_m[i]))
     }
 
+    /// One-line description for summaries: the default road's label (which says it is a
+    /// synthetic stand-in) when this is the shipped default road, else source, points, length.
+    pub fn describe(&self) -> String {
+        if self == super::default_road() {
+            super::DEFAULT_ROAD_LABEL.to_string()
+        } else {
+            format!(
+                "{} ({} points, {:.2} m)",
+                self.source,
+                self.distance_m.len(),
+                self.length()
+            )
+        }
+    }
+
     /// A cursor for reading the profile at non-decreasing distances in O(1) amortised time.
     pub fn cursor(&self) -> ProfileCursor<'_> {
         ProfileCursor {

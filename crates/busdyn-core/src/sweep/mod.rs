@@ -269,7 +269,7 @@ pub fn run_sweep(
             .enumerate()
             .map(|(index, case)| {
                 let r = evaluate(case, &roads[case.road], shared_input.as_ref())
-                    .map_err(|e| describe_case(spec, case, e));
+                    .map_err(|e| describe_case(spec, &case.coords, e));
                 if let Some(p) = progress {
                     p();
                 }
@@ -359,11 +359,12 @@ fn evaluate(case: &Case, road: &Profile, shared: Option<&SampledInput>) -> Resul
     )
 }
 
-fn describe_case(spec: &SweepSpec, case: &Case, e: BusdynError) -> BusdynError {
+/// `e` tagged with the axis values of the case at `coords`.
+fn describe_case(spec: &SweepSpec, coords: &[usize], e: BusdynError) -> BusdynError {
     let coords: Vec<String> = spec
         .axes
         .iter()
-        .zip(&case.coords)
+        .zip(coords)
         .map(|(a, &i)| {
             if a.target == Target::Class {
                 format!("{} = {}", a.name, a.classes[i])
@@ -427,18 +428,9 @@ fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
                 Target::Class => class = Some(a.classes[i]),
             }
         }
-        let case_err = |e: BusdynError| {
-            let c = Case {
-                coords: coords.clone(),
-                params,
-                run,
-                road: 0,
-                seed,
-                class,
-            };
-            describe_case(spec, &c, e)
-        };
-        params.validate().map_err(case_err)?;
+        params
+            .validate()
+            .map_err(|e| describe_case(spec, &coords, e))?;
         let key = (seed, class);
         let road = match road_keys.iter().position(|k| *k == key) {
             Some(r) => r,
