@@ -1,15 +1,17 @@
-//! The metrics of one run (DESIGN.md §5), computed the same way for `simulate` and for every
-//! sweep case: the driver's ISO 2631-1 comfort figures, the paper's Table 3 statistics, and the
-//! road-load figures of each axle.
+//! The metrics of one run (docs/metrics.md, "What a run reports"), computed the same way for
+//! `simulate` and for every sweep case: the driver's ISO 2631-1 comfort figures, the paper's
+//! Table 3 statistics, and the road-load figures of each axle.
 
 use serde::Serialize;
 
-use crate::error::Result;
+use crate::energy::Dissipation;
+use crate::error::{BusdynError, Result};
 use crate::metrics::comfort::ComfortMetrics;
 use crate::metrics::road_load::{AxleLoadMetrics, spatial_damage_95};
 use crate::metrics::stats::SignalStats;
 use crate::metrics::weighting::Weighting;
 use crate::model::Model;
+use crate::nonlinear::NonlinearEvents;
 use crate::params::G;
 use crate::run::{Response, RunConfig};
 
@@ -19,8 +21,12 @@ pub const DAMAGE_EXPONENT: f64 = 4.0;
 /// Everything busdyn reports about one run.
 #[derive(Debug, Clone, Serialize)]
 pub struct RunMetrics {
-    /// ISO 2631-1 comfort metrics of the driver's vertical acceleration (Wk, seat surface).
-    pub comfort: ComfortMetrics,
+    /// ISO 2631-1 comfort metrics of the driver's vertical acceleration (Wk, seat surface);
+    /// `None` when the run cannot give them (sampled below what Wk needs, or shorter than the
+    /// 1 s running-r.m.s. window) — `skipped` then says why.
+    pub comfort: Option<ComfortMetrics>,
+    /// Metrics that could not be computed for this run, each with the reason.
+    pub skipped: Vec<String>,
     /// Table 3 statistics of the driver's vertical acceleration, m/s².
     pub driver_acceleration: SignalStats,
     /// Table 3 statistics of the front axle's vertical acceleration, m/s².
@@ -38,20 +44,46 @@ pub struct RunMetrics {
     pub seat_contact_min_n: f64,
     /// Fraction of samples with no driver–seat contact (force ≤ 0).
     pub seat_contact_loss_fraction: f64,
+    /// Mean dissipated power per damper and tyre, energy per km and the energy balance.
+    pub dissipation: Dissipation,
+    /// Lift-offs, separations and stop impacts of a nonlinear run; `None` for a linear run.
+    pub events: Option<NonlinearEvents>,
+}
+
+/// What [`RunMetrics::compute`] reads besides the time histories it always needs.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RunExtras<'a> {
+    /// The driver–seat contact force, N, when the model clips it (seat separation); otherwise
+    /// it is `m_d (g + z̈_d)`.
+    pub seat_contact_force_n: Option<&'a [f64]>,
+    /// The run's dissipation.
+    pub dissipation: Dissipation,
+    /// The run's nonlinear events.
+    pub events: Option<NonlinearEvents>,
 }
 
 impl RunMetrics {
-    /// Metrics from the time histories of a run sampled at `fs_hz`: driver and axle
-    /// accelerations (m/s²), tyre loads (N), for a vehicle at `speed_m_s`.
+    /// Metrics from the time histories of a run: driver and axle accelerations (m/s²), tyre
+    /// loads (N, as clipped by a nonlinear model), and the `extras` of the run.
     pub fn compute(
         model: &Model,
         run: &RunConfig,
         driver_acc: &[f64],
         axle_acc: [&[f64]; 2],
         tyre_load: [&[f64]; 2],
+        extras: RunExtras<'_>,
     ) -> Result<Self> {
         let fs = 1.0 / run.dt_s;
-        let comfort = ComfortMetrics::compute(driver_acc, fs, Weighting::Wk)?;
+        let mut skipped = Vec::new();
+        // A record too short or too coarse for the weighting still has its road-load figures.
+        let comfort = match ComfortMetrics::compute(driver_acc, fs, Weighting::Wk) {
+            Ok(c) => Some(c),
+            Err(e @ BusdynError::Signal { .. }) => {
+                skipped.push(format!("ISO 2631-1 comfort metrics of the driver ({e})"));
+                None
+            }
+            Err(e) => return Err(e),
+        };
         let st = model.static_loads;
         let n = DAMAGE_EXPONENT;
         let front_axle_load = AxleLoadMetrics::compute(tyre_load[0], st[0], n)?;
@@ -64,15 +96,19 @@ impl RunMetrics {
         let m_d = model.params.m_d;
         let mut min_contact = f64::INFINITY;
         let mut lost = 0usize;
-        for &a in driver_acc {
-            let f = m_d * (G + a);
+        let mut count = |f: f64| {
             min_contact = min_contact.min(f);
             if f <= 0.0 {
                 lost += 1;
             }
+        };
+        match extras.seat_contact_force_n {
+            Some(forces) => forces.iter().for_each(|&f| count(f)),
+            None => driver_acc.iter().for_each(|&a| count(m_d * (G + a))),
         }
         Ok(Self {
             comfort,
+            skipped,
             driver_acceleration: SignalStats::of(driver_acc)?,
             front_axle_acceleration: SignalStats::of(axle_acc[0])?,
             rear_axle_acceleration: SignalStats::of(axle_acc[1])?,
@@ -81,6 +117,8 @@ impl RunMetrics {
             spatial_damage_95: spatial,
             seat_contact_min_n: min_contact,
             seat_contact_loss_fraction: lost as f64 / driver_acc.len() as f64,
+            dissipation: extras.dissipation,
+            events: extras.events,
         })
     }
 
@@ -96,6 +134,11 @@ impl RunMetrics {
                 &r.acceleration[dof::REAR_AXLE],
             ],
             [&r.tyre_load_n[0], &r.tyre_load_n[1]],
+            RunExtras {
+                seat_contact_force_n: r.nonlinear.as_ref().map(|_| r.contact_force_n.as_slice()),
+                dissipation: r.dissipation,
+                events: r.nonlinear.as_ref().map(|n| n.events),
+            },
         )
     }
 
@@ -103,11 +146,20 @@ impl RunMetrics {
     /// longer valid) and the ISO 2631-1 indicators that the basic method is not enough.
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
+        // A clipped load or contact force never goes below zero: then the model (nonlinear)
+        // is still valid and the user only learns how often contact is lost.
         for (name, a) in [
             ("front", &self.front_axle_load),
             ("rear", &self.rear_axle_load),
         ] {
-            if a.zero_load_fraction > 0.0 {
+            if a.min_n >= 0.0 {
+                if a.zero_load_fraction > 0.0 {
+                    w.push(format!(
+                        "{name} tyre is airborne in {:.2} % of samples (the nonlinear model clips its load at zero)",
+                        100.0 * a.zero_load_fraction
+                    ));
+                }
+            } else if a.zero_load_fraction > 0.0 {
                 w.push(format!(
                     "{name} tyre load reaches zero in {:.2} % of samples (min {:.0} N): the wheel leaves the road and the linear model is no longer valid",
                     100.0 * a.zero_load_fraction,
@@ -118,19 +170,27 @@ impl RunMetrics {
         if self.spatial_damage_95.is_none() {
             w.push("spatial damage factor unavailable: the run ends before the rear axle reaches the road the front axle crossed (lengthen the run or raise the speed)".to_string());
         }
-        if self.seat_contact_loss_fraction > 0.0 {
+        if self.seat_contact_loss_fraction > 0.0 && self.seat_contact_min_n >= 0.0 {
+            w.push(format!(
+                "the driver leaves the cushion in {:.2} % of samples",
+                100.0 * self.seat_contact_loss_fraction
+            ));
+        } else if self.seat_contact_loss_fraction > 0.0 {
             w.push(format!(
                 "driver-seat contact is lost in {:.2} % of samples (min force {:.1} N): the model's equations assume permanent contact",
                 100.0 * self.seat_contact_loss_fraction,
                 self.seat_contact_min_n
             ));
         }
-        if !self.comfort.basic_method_sufficient {
+        for s in &self.skipped {
+            w.push(format!("skipped: {s}"));
+        }
+        if let Some(c) = self.comfort.as_ref().filter(|c| !c.basic_method_sufficient) {
             w.push(format!(
                 "ISO 2631-1 6.2/6.3: the basic (r.m.s.) method may underestimate this vibration (crest factor {:.2}, MTVV/a_w {:.2}, VDV/(a_w T^1/4) {:.2}); see MTVV and VDV",
-                self.comfort.crest_factor.unwrap_or(f64::NAN),
-                self.comfort.mtvv_ratio.unwrap_or(f64::NAN),
-                self.comfort.vdv_ratio.unwrap_or(f64::NAN)
+                c.crest_factor.unwrap_or(f64::NAN),
+                c.mtvv_ratio.unwrap_or(f64::NAN),
+                c.vdv_ratio.unwrap_or(f64::NAN)
             ));
         }
         w

@@ -36,8 +36,11 @@ pub enum BusdynError {
         action: String,
         /// Path of the file.
         file: String,
-        /// The operating system's message.
+        /// The operating system's message, or why busdyn refused the file.
         message: String,
+        /// The kind of failure (`NotFound`, `PermissionDenied`, …), for callers that react to it
+        /// (Python raises `FileNotFoundError` for `NotFound`).
+        kind: std::io::ErrorKind,
     },
     /// The road profile does not cover the distance the wheels travel.
     #[error(
@@ -80,6 +83,12 @@ pub enum BusdynError {
         /// What went wrong in it.
         error: Box<BusdynError>,
     },
+    /// The user asked to stop (Ctrl-C) before the work was done; nothing partial is returned.
+    #[error("interrupted: {what} stopped before it finished")]
+    Interrupted {
+        /// What was stopped (e.g. `sweep after 1200 of 10000 cases`).
+        what: String,
+    },
     /// A numerical method failed (e.g. a step size underflow in dopri5).
     #[error("numerical failure in {what}: {message}")]
     Numerical {
@@ -88,6 +97,24 @@ pub enum BusdynError {
         /// What happened.
         message: String,
     },
+}
+
+/// A value as it may appear in a message: numbers with more than 15 characters in scientific
+/// notation (`1e300`, not 301 digits; `1.8446744073709552e19`, not 18446744073709551615), other
+/// text cut to its first 40 characters.
+pub fn short_value(text: &str) -> String {
+    let t = text.trim();
+    if t.chars().count() <= 15 {
+        return t.to_string();
+    }
+    if let Ok(x) = t.parse::<f64>() {
+        return format!("{x:e}");
+    }
+    if t.chars().count() <= 40 {
+        return t.to_string();
+    }
+    let head: String = t.chars().take(40).collect();
+    format!("{head}... ({} characters)", t.chars().count())
 }
 
 fn fmt_file(file: &str, line: usize, message: &str) -> String {
@@ -107,7 +134,7 @@ impl BusdynError {
     ) -> Self {
         Self::InvalidValue {
             name: name.into(),
-            value: value.to_string(),
+            value: short_value(&value.to_string()),
             allowed: allowed.into(),
         }
     }

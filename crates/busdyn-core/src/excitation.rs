@@ -1,8 +1,8 @@
-//! Wheel inputs in time (DESIGN.md §3): the front wheel is at `s0 + V t`, the rear at
-//! `s0 + V t − l`. Each wheel's elevation is sampled at its exact position on a uniform time
-//! grid (so the wheelbase delay l/V is exact at every sample, never rounded to whole steps), and
-//! the input between samples is the straight line through them. Every solver integrates this same
-//! piecewise-linear input, so they can be compared to round-off.
+//! Wheel inputs in time (docs/excitation.md, "Wheel positions"): the front wheel is at `s0 + V t`,
+//! the rear at `s0 + V t − l`. Each wheel's elevation is sampled at its exact position on a uniform
+//! time grid (so the wheelbase delay l/V is exact at every sample, never rounded to whole steps),
+//! and the input between samples is the straight line through them. Every solver integrates this
+//! same piecewise-linear input, so they can be compared to round-off.
 
 use crate::error::{BusdynError, Result};
 use crate::model::Input;

@@ -1,5 +1,6 @@
-//! The 6-DoF in-plane bus model (DESIGN.md §2): M, C, K assembled from a list of spring–damper
-//! links, the 12-state state-space form, static axle loads, modal figures and output maps.
+//! The 6-DoF in-plane bus model (see docs/model.md): M, C, K assembled from a list of
+//! spring–damper links, the 12-state state-space form, static axle loads, modal figures and output
+//! maps.
 //!
 //! Coordinates from static equilibrium: `q = [z_d, z_s, z, θ, z_fa, z_ra]` (driver, seat, body
 //! CG, body pitch — positive when the front rises —, front axle, rear axle), state `x = [q, q̇]`,
@@ -66,7 +67,7 @@ pub struct Link {
     pub ground: Option<usize>,
 }
 
-/// The links of the in-plane bus, DESIGN.md §2 table.
+/// The links of the in-plane bus (the table in docs/model.md, "Links").
 pub fn links(p: &BusParams) -> Vec<Link> {
     let row = |v: [f64; 6]| Vec6::from_row_slice(&v);
     vec![
@@ -214,6 +215,13 @@ impl Model {
         self.acc_state * x + self.acc_input * u + self.acc_rate * u_dot
     }
 
+    /// The change of q̈ when the road rate changes by `dr` (m/s) at a fixed state: the tyre
+    /// damping's share, `M⁻¹ F_c dr`.
+    #[inline]
+    pub fn rate_accelerations(&self, dr: &Input) -> Vec6 {
+        self.acc_rate * dr
+    }
+
     /// Total tyre loads [front, rear], N: `Z = Z_st + c_t (ζ − z_axle) + b_t (ζ̇ − ż_axle)`.
     #[inline]
     pub fn tyre_loads(&self, x: &State, u: &Input, u_dot: &Input) -> [f64; 2] {
@@ -278,8 +286,8 @@ impl Model {
     }
 }
 
-/// Static tyre loads [front, rear], N (DESIGN.md §2): body weight at the CG, driver and seat at
-/// distance d ahead of it, each axle's own weight on its axle.
+/// Static tyre loads [front, rear], N (docs/model.md, "Static tyre loads"): body weight at the CG,
+/// driver and seat at distance d ahead of it, each axle's own weight on its axle.
 pub fn static_loads(p: &BusParams) -> [f64; 2] {
     let l = p.wheelbase();
     let ds = (p.m_d + p.m_s) * G;

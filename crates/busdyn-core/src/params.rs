@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{BusdynError, Result};
 
 /// Gravitational acceleration used for static loads and the seat contact force, m/s².
-/// DESIGN.md §2 uses 9.81 (the paper's static loads are computed with it).
+/// 9.81, the value behind the static loads of docs/model.md, "Static tyre loads".
 pub const G: f64 = 9.81;
 
 /// The IK-301 preset as shipped in `data/ik301.toml` (embedded so the binary needs no files).
@@ -104,7 +104,8 @@ pub struct ParamInfo {
 
 macro_rules! param_table {
     ($( $field:ident, $unit:literal, $kind:ident, $desc:literal; )*) => {
-        /// Every parameter, in the order of the paper's Table 1 (as listed in DESIGN.md §2).
+        /// Every parameter, in the order of the paper's Table 1 (as listed in docs/model.md,
+        /// "IK-301 parameters").
         pub const PARAMS: &[ParamInfo] = &[
             $( ParamInfo { name: stringify!($field), unit: $unit, kind: ParamKind::$kind, description: $desc }, )*
         ];
@@ -116,6 +117,11 @@ macro_rules! param_table {
                     $( stringify!($field) => Some(self.$field), )*
                     _ => None,
                 }
+            }
+
+            /// Every parameter set to `v` (a blank to fill from a complete file).
+            fn filled(v: f64) -> Self {
+                Self { $( $field: v, )* }
             }
 
             /// Set the parameter called `name` (not validated; call [`BusParams::validate`]).
@@ -130,8 +136,9 @@ macro_rules! param_table {
         /// A parameter file: every key optional so a file may start from a preset.
         #[derive(Debug, Default, Deserialize)]
         #[serde(deny_unknown_fields)]
-        struct ParamsFile {
+        pub(crate) struct ParamsFile {
             preset: Option<String>,
+            nonlinear: Option<crate::nonlinear::Nonlinear>,
             $( $field: Option<f64>, )*
         }
 
@@ -198,31 +205,14 @@ impl Default for BusParams {
 }
 
 impl BusParams {
-    /// The Ikarbus IK-301 intercity bus, the paper's Table 1 (equivalent values per axle).
+    /// The Ikarbus IK-301 intercity bus, the paper's Table 1 (equivalent values per axle), as
+    /// shipped in `data/ik301.toml` — the one source of the preset — parsed once.
     pub fn ik301() -> Self {
-        Self {
-            a: 3.55,
-            b: 2.10,
-            d: 1.6,
-            m: 15_399.0,
-            m_fa: 745.6,
-            m_ra: 1_355.0,
-            m_d: 70.0,
-            m_s: 30.0,
-            j_y: 150_000.0,
-            c_c: 20_000.0,
-            b_c: 200.0,
-            c_s: 5_000.0,
-            b_s: 900.0,
-            c_fa: 350_000.0,
-            b_fa: 80_000.0,
-            c_ra: 800_000.0,
-            b_ra: 90_000.0,
-            c_ft: 2_000_000.0,
-            b_ft: 300.0,
-            c_rt: 4_000_000.0,
-            b_rt: 600.0,
-        }
+        static IK301: std::sync::OnceLock<BusParams> = std::sync::OnceLock::new();
+        *IK301.get_or_init(|| {
+            Self::from_toml_str(IK301_TOML, "data/ik301.toml")
+                .expect("the shipped IK-301 preset parses (tested)")
+        })
     }
 
     /// A built-in preset by name (see [`PRESETS`]).
@@ -264,32 +254,22 @@ impl BusParams {
 
     /// Parse a TOML parameter file. Keys are the field names; `preset = "ik301"` fills the keys
     /// the file leaves out, otherwise every key is required. `source` names the file in errors.
+    /// A file with a `[nonlinear]` table is refused: load it with [`crate::Vehicle`].
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
-        let file: ParamsFile = toml::from_str(text).map_err(|e| {
-            let line = e.span().map(|s| line_of(text, s.start)).unwrap_or(0);
-            BusdynError::file(source, line, toml_message(&e))
-        })?;
-        Self::from_file(file, text, source, KeyStyle::Toml)
+        let (p, nl) = parse_vehicle(text, source, false)?;
+        linear_only(p, nl, text, source, KeyStyle::Toml)
     }
 
     /// Parse a JSON parameter file (same keys as TOML; `"preset": "ik301"` allowed).
     pub fn from_json_str(text: &str, source: &str) -> Result<Self> {
-        let file: ParamsFile = serde_json::from_str(text)
-            .map_err(|e| BusdynError::file(source, e.line(), json_message(&e)))?;
-        Self::from_file(file, text, source, KeyStyle::Json)
+        let (p, nl) = parse_vehicle(text, source, true)?;
+        linear_only(p, nl, text, source, KeyStyle::Json)
     }
 
-    /// Load a parameter file, TOML or JSON by extension (`.json` is JSON, anything else TOML).
+    /// Load a parameter file: JSON when its content starts with `{` (after white space) or its
+    /// name ends in `.json`, TOML otherwise.
     pub fn from_path(path: &std::path::Path) -> Result<Self> {
-        let source = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| BusdynError::Io {
-            action: "read".into(),
-            file: source.clone(),
-            message: e.to_string(),
-        })?;
-        let is_json = path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+        let (text, source, is_json) = crate::io::keyed::read_structured(path)?;
         if is_json {
             Self::from_json_str(&text, &source)
         } else {
@@ -297,7 +277,48 @@ impl BusParams {
         }
     }
 
-    fn from_file(file: ParamsFile, text: &str, source: &str, style: KeyStyle) -> Result<Self> {
+    /// Parameters from `(name, value)` entries with the rules of a parameter file: with a
+    /// `preset` the entries override it, without one every parameter must be given; unknown
+    /// names and invalid values are errors naming the entry. `source` names the origin in
+    /// errors (e.g. `parameters dict`).
+    pub fn from_entries(
+        preset: Option<&str>,
+        entries: &[(String, f64)],
+        source: &str,
+    ) -> Result<Self> {
+        let mut params = match preset {
+            Some(name) => Self::preset(name)?,
+            None => {
+                let missing: Vec<&str> = PARAMS
+                    .iter()
+                    .map(|p| p.name)
+                    .filter(|n| !entries.iter().any(|(k, _)| k == n))
+                    .collect();
+                if !missing.is_empty() {
+                    return Err(BusdynError::invalid(
+                        source,
+                        format!("missing {}", missing.join(", ")),
+                        "every parameter, or a preset (\"ik301\") to fill the missing ones",
+                    ));
+                }
+                Self::filled(f64::NAN)
+            }
+        };
+        for (name, value) in entries {
+            let info = param_info(name).ok_or_else(|| unknown_param(name))?;
+            check_one(info, *value)?;
+            params.set(name, *value)?;
+        }
+        params.validate()?;
+        Ok(params)
+    }
+
+    fn from_file(
+        file: ParamsFile,
+        text: &str,
+        source: &str,
+        style: KeyStyle,
+    ) -> Result<(Self, Option<crate::nonlinear::Nonlinear>)> {
         let present = file.present();
         let mut params = match &file.preset {
             Some(name) => Self::preset(name).map_err(|e| {
@@ -320,7 +341,8 @@ impl BusParams {
                         ),
                     ));
                 }
-                Self::ik301()
+                // Every key is present and set below.
+                Self::filled(f64::NAN)
             }
         };
         for (name, value) in &present {
@@ -333,7 +355,18 @@ impl BusParams {
         params
             .validate()
             .map_err(|e| BusdynError::file(source, style.line_of_key(text, "d"), e.to_string()))?;
-        Ok(params)
+        if let Some(nl) = &file.nonlinear {
+            crate::nonlinear::NonlinearModel::new_keyed(&params, nl).map_err(
+                |(susp, key, e)| {
+                    BusdynError::file(
+                        source,
+                        style.line_of_nonlinear_key(text, susp, key),
+                        e.to_string(),
+                    )
+                },
+            )?;
+        }
+        Ok((params, file.nonlinear))
     }
 
     /// The parameters as a TOML document with units in comments (what `busdyn params` prints).
@@ -359,21 +392,60 @@ fn fmt_num(v: f64) -> String {
 }
 
 fn check_one(p: &ParamInfo, v: f64) -> Result<()> {
+    let allowed = if !v.is_finite() {
+        "a finite number"
+    } else {
+        match p.kind {
+            ParamKind::Mass | ParamKind::Inertia | ParamKind::Stiffness if v <= 0.0 => {
+                "a positive number"
+            }
+            ParamKind::Damping if v < 0.0 => "zero or a positive number",
+            ParamKind::Length if (p.name == "a" || p.name == "b") && v <= 0.0 => {
+                "a positive distance"
+            }
+            _ => return Ok(()),
+        }
+    };
+    // The name is formatted only on failure: sweeps validate every case.
     let name = format!("parameter {} ({}, {})", p.name, p.description, p.unit);
-    if !v.is_finite() {
-        return Err(BusdynError::invalid(name, v, "a finite number"));
+    Err(BusdynError::invalid(name, v, allowed))
+}
+
+/// Parse a TOML (or JSON) parameter file that may hold a `[nonlinear]` table.
+pub(crate) fn parse_vehicle(
+    text: &str,
+    source: &str,
+    json: bool,
+) -> Result<(BusParams, Option<crate::nonlinear::Nonlinear>)> {
+    if json {
+        let file: ParamsFile = crate::io::keyed::from_json(text, source)?;
+        BusParams::from_file(file, text, source, KeyStyle::Json)
+    } else {
+        let file: ParamsFile = crate::io::keyed::from_toml(
+            text,
+            source,
+            " (check the spelling; `busdyn params` lists every parameter)",
+        )?;
+        BusParams::from_file(file, text, source, KeyStyle::Toml)
     }
-    match p.kind {
-        ParamKind::Mass | ParamKind::Inertia | ParamKind::Stiffness if v <= 0.0 => {
-            Err(BusdynError::invalid(name, v, "a positive number"))
-        }
-        ParamKind::Damping if v < 0.0 => {
-            Err(BusdynError::invalid(name, v, "zero or a positive number"))
-        }
-        ParamKind::Length if (p.name == "a" || p.name == "b") && v <= 0.0 => {
-            Err(BusdynError::invalid(name, v, "a positive distance"))
-        }
-        _ => Ok(()),
+}
+
+fn linear_only(
+    p: BusParams,
+    nl: Option<crate::nonlinear::Nonlinear>,
+    text: &str,
+    source: &str,
+    style: KeyStyle,
+) -> Result<BusParams> {
+    match nl {
+        None => Ok(p),
+        Some(_) => Err(BusdynError::file(
+            source,
+            style.line_of_section(text, "nonlinear"),
+            "this file has a [nonlinear] table, which the linear parameter set cannot hold; \
+             load it as a vehicle with nonlinear settings (busdyn_core::Vehicle), whose runs \
+             take the rk4, dopri5 or auto solver",
+        )),
     }
 }
 
@@ -402,23 +474,76 @@ impl KeyStyle {
     }
 }
 
-fn line_of(text: &str, byte: usize) -> usize {
-    text[..byte.min(text.len())].matches('\n').count() + 1
-}
-
-fn toml_message(e: &toml::de::Error) -> String {
-    let mut msg = e.message().trim().to_string();
-    if msg.contains("unknown field") {
-        msg.push_str(" (check the spelling; `busdyn params` lists every parameter)");
+impl KeyStyle {
+    /// 1-based line of the table `[name]` (TOML) or the key `"name"` (JSON), 0 if absent.
+    fn line_of_section(self, text: &str, name: &str) -> usize {
+        let hit = |t: &str| match self {
+            KeyStyle::Toml => {
+                t.starts_with(&format!("[{name}]"))
+                    || t.starts_with(&format!("[{name}."))
+                    || t.starts_with(&format!("{name}."))
+                    || t.starts_with(&format!("{name} "))
+                    || t.starts_with(&format!("{name}="))
+            }
+            KeyStyle::Json => t.contains(&format!("\"{name}\"")),
+        };
+        text.lines()
+            .position(|l| hit(l.trim_start()))
+            .map_or(0, |i| i + 1)
     }
-    msg
-}
 
-fn json_message(e: &serde_json::Error) -> String {
-    // serde_json appends " at line L column C"; the line is reported separately.
-    let s = e.to_string();
-    match s.rfind(" at line ") {
-        Some(i) => s[..i].to_string(),
-        None => s,
+    /// 1-based line of `key` of suspension `susp` inside the `[nonlinear]` table, in any of the
+    /// TOML spellings (`[nonlinear.front] key =`, `[nonlinear] front.key =`, dotted at the top,
+    /// inline tables); falls back to the suspension's or the table's first line.
+    fn line_of_nonlinear_key(self, text: &str, susp: &str, key: &str) -> usize {
+        let assigns = |t: &str, k: &str| {
+            t.strip_prefix(k)
+                .is_some_and(|r| r.trim_start().starts_with('='))
+        };
+        match self {
+            KeyStyle::Toml => {
+                let mut header = String::new();
+                let mut susp_line = 0;
+                for (i, line) in text.lines().enumerate() {
+                    let t = line.trim_start();
+                    if t.starts_with('[') {
+                        header = t
+                            .trim_matches(|c| c == '[' || c == ']' || c == ' ')
+                            .to_string();
+                        if header == format!("nonlinear.{susp}") && susp_line == 0 {
+                            susp_line = i + 1;
+                        }
+                        continue;
+                    }
+                    let hit = (header == format!("nonlinear.{susp}") && assigns(t, key))
+                        || (header == "nonlinear" && assigns(t, &format!("{susp}.{key}")))
+                        || (header.is_empty() && assigns(t, &format!("nonlinear.{susp}.{key}")))
+                        || (header == "nonlinear"
+                            && assigns(t, susp)
+                            && t.contains(&format!("{key} =")));
+                    if hit {
+                        return i + 1;
+                    }
+                }
+                if susp_line > 0 {
+                    susp_line
+                } else {
+                    self.line_of_section(text, "nonlinear")
+                }
+            }
+            KeyStyle::Json => {
+                let lines: Vec<&str> = text.lines().collect();
+                let find = |from: usize, k: &str| {
+                    (from..lines.len()).find(|&i| lines[i].contains(&format!("\"{k}\"")))
+                };
+                let Some(nl) = find(0, "nonlinear") else {
+                    return 0;
+                };
+                let Some(s) = find(nl, susp) else {
+                    return nl + 1;
+                };
+                find(s, key).map_or(s + 1, |i| i + 1)
+            }
+        }
     }
 }

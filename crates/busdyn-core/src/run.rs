@@ -1,14 +1,20 @@
-//! One simulation run (DESIGN.md §1 "Run"): speed, duration, output step, solver and initial
-//! state; [`simulate`] returns every time history the CLI writes and Python exposes.
+//! One simulation run (docs/excitation.md, "Run settings"): speed, duration, output step, solver
+//! and initial state; [`simulate`] returns every time history the CLI writes and Python exposes.
 
 use std::str::FromStr;
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+use crate::defaults;
+use crate::energy::{Dissipation, EnergyMeter};
 use crate::error::{BusdynError, Result};
 use crate::excitation::{SampledInput, WheelPath};
 use crate::model::{Input, Model, NQ, State, Vec6, dof};
+use crate::nonlinear::Nonlinear;
+use crate::nonlinear::{
+    EventCounter, LinkSample, NonlinearEvents, NonlinearModel, linear_laws, link,
+};
 use crate::params::{BusParams, G};
 use crate::road::Profile;
 use crate::solver::{SolverConfig, SolverStats};
@@ -22,6 +28,19 @@ pub enum InitialState {
     Zero,
     /// Static equilibrium on the road elevations under the wheels at t = 0, at rest.
     Equilibrium,
+}
+
+impl InitialState {
+    /// Names accepted on the command line and in Python.
+    pub const NAMES: [&'static str; 2] = ["zero", "equilibrium"];
+
+    /// The lowercase name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Zero => "zero",
+            Self::Equilibrium => "equilibrium",
+        }
+    }
 }
 
 impl FromStr for InitialState {
@@ -38,6 +57,13 @@ impl FromStr for InitialState {
         }
     }
 }
+
+/// Most RK4 steps one run may take (output steps × substeps): about an hour of integration.
+pub const MAX_RK4_STEPS: f64 = 1e10;
+
+/// Bytes a run with every time history holds per output sample: the states, the sampled input
+/// and the 32 output columns.
+pub const BYTES_PER_SAMPLE: f64 = ((crate::model::NX + 2 + 32) * 8) as f64;
 
 /// Settings of one run; `Default` is the paper's nominal run (80 km/h, 7 s, 1 kHz, exact, zero).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -60,9 +86,9 @@ pub struct RunConfig {
 impl Default for RunConfig {
     fn default() -> Self {
         Self {
-            speed_kmh: 80.0,
-            duration_s: 7.0,
-            dt_s: 1e-3,
+            speed_kmh: defaults::SPEED_KMH,
+            duration_s: defaults::DURATION_S,
+            dt_s: defaults::DT_S,
             solver: SolverConfig::default(),
             initial: InitialState::Zero,
             front_start_m: None,
@@ -83,13 +109,7 @@ impl RunConfig {
 
     /// Check speed, duration and step; T must be a whole number of steps.
     pub fn validate(&self) -> Result<()> {
-        if !(self.speed_kmh.is_finite() && self.speed_kmh > 0.0 && self.speed_kmh <= 400.0) {
-            return Err(BusdynError::invalid(
-                "speed (km/h)",
-                self.speed_kmh,
-                "a speed in (0, 400] km/h",
-            ));
-        }
+        validate_speed_kmh(self.speed_kmh)?;
         if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
             return Err(BusdynError::invalid(
                 "duration (s)",
@@ -126,6 +146,18 @@ impl RunConfig {
                 "at most 2·10^8 steps",
             ));
         }
+        if self.solver.kind == crate::solver::SolverKind::Rk4
+            && steps * f64::from(self.solver.rk4_substeps) > MAX_RK4_STEPS
+        {
+            return Err(BusdynError::invalid(
+                "rk4 substeps",
+                self.solver.rk4_substeps,
+                format!(
+                    "at most {MAX_RK4_STEPS:e} RK4 steps in all (duration/dt × substeps; here \
+                     {steps} output steps); use fewer substeps, a larger dt or the exact solver"
+                ),
+            ));
+        }
         self.solver.validate()
     }
 
@@ -159,6 +191,20 @@ impl RunConfig {
     }
 }
 
+/// Check a forward speed in km/h: finite and in (0, 400] km/h (the one rule for every route,
+/// time and frequency domain).
+pub fn validate_speed_kmh(speed_kmh: f64) -> Result<()> {
+    if speed_kmh.is_finite() && speed_kmh > 0.0 && speed_kmh <= 400.0 {
+        Ok(())
+    } else {
+        Err(BusdynError::invalid(
+            "speed (km/h)",
+            speed_kmh,
+            "a speed in (0, 400] km/h",
+        ))
+    }
+}
+
 /// Every time history of one run, SI units, one value per output sample.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct Response {
@@ -185,6 +231,30 @@ pub struct Response {
     pub suspension_force_n: [Vec<f64>; 2],
     /// Driver–seat contact force F = m_d (g + z̈_d), N (positive: in contact).
     pub contact_force_n: Vec<f64>,
+    /// Energy dissipated per damper and tyre, its mean power, energy per km and the run's
+    /// energy balance (docs/energy.md).
+    pub dissipation: Dissipation,
+    /// What only the nonlinear model reports (contact and stop flags, damper forces); `None`
+    /// for a linear run.
+    pub nonlinear: Option<NonlinearResponse>,
+}
+
+/// Time histories only the nonlinear model has, one value per output sample.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct NonlinearResponse {
+    /// 1 while the tyre touches the road, 0 while it is airborne [front, rear].
+    pub tyre_contact: [Vec<f64>; 2],
+    /// 1 while the driver sits on the cushion, 0 while separated.
+    pub seat_contact: Vec<f64>,
+    /// Damper force of each axle's suspension [front, rear] (tension positive, like
+    /// `suspension_force_n`), N.
+    pub damper_force_n: [Vec<f64>; 2],
+    /// 1 while the bump stop touches [front, rear, seat].
+    pub bump_stop_contact: [Vec<f64>; 3],
+    /// 1 while the rebound stop touches [front, rear, seat].
+    pub rebound_stop_contact: [Vec<f64>; 3],
+    /// Counts and time fractions of lift-offs, separations and stop impacts.
+    pub events: NonlinearEvents,
 }
 
 /// One named, unit-bearing column of a [`Response`].
@@ -259,6 +329,21 @@ impl Response {
             push(format!("susp_force_{a}_n"), &self.suspension_force_n[i]);
         }
         push("contact_force_driver_seat_n".into(), &self.contact_force_n);
+        if let Some(nl) = &self.nonlinear {
+            for (i, a) in axles.iter().enumerate() {
+                push(format!("tyre_contact_{a}"), &nl.tyre_contact[i]);
+            }
+            push("seat_contact".into(), &nl.seat_contact);
+            for (i, a) in axles.iter().enumerate() {
+                push(format!("damper_force_{a}_n"), &nl.damper_force_n[i]);
+            }
+            for (i, a) in ["front", "rear", "seat"].iter().enumerate() {
+                push(format!("bump_stop_{a}"), &nl.bump_stop_contact[i]);
+            }
+            for (i, a) in ["front", "rear", "seat"].iter().enumerate() {
+                push(format!("rebound_stop_{a}"), &nl.rebound_stop_contact[i]);
+            }
+        }
         c.into_iter()
             .map(|(name, values)| Column { name, values })
             .collect()
@@ -277,8 +362,14 @@ impl Response {
         &self.acceleration[dof::DRIVER]
     }
 
-    /// Every output of a run from the states at the samples and the sampled input.
-    pub fn from_states(model: &Model, input: &SampledInput, states: &[State]) -> Self {
+    /// Every output of a linear run from the states at the samples and the sampled input, for
+    /// a vehicle at `speed_m_s` (which the energy per km needs).
+    pub fn from_states(
+        model: &Model,
+        input: &SampledInput,
+        states: &[State],
+        speed_m_s: f64,
+    ) -> Self {
         let p = &model.params;
         let n = states.len();
         let rates: Vec<Input> = (0..n).map(|k| input.rate(k)).collect();
@@ -334,8 +425,111 @@ impl Response {
                 c(&|x, _, _, _| cs[i] * defl(x, i) + bs[i] * rate(x, i))
             }),
             contact_force_n: acc.iter().map(|a| p.m_d * (G + a[dof::DRIVER])).collect(),
+            dissipation: linear_dissipation(model, input, states, &acc, speed_m_s),
+            nonlinear: None,
         }
     }
+
+    /// Every output of a nonlinear run: loads, forces and deflections from the links' laws
+    /// (tyre loads and the seat contact force as clipped), plus contact and stop flags.
+    pub fn from_nonlinear_states(
+        model: &NonlinearModel,
+        input: &SampledInput,
+        states: &[State],
+        speed_m_s: f64,
+    ) -> Self {
+        let p = &model.params;
+        let n = states.len();
+        let h = input.step_s;
+        let col = || Vec::with_capacity(n);
+        let mut r = Self {
+            t_s: (0..n).map(|k| k as f64 * h).collect(),
+            road_m: [col(), col()],
+            road_rate_m_s: [col(), col()],
+            displacement: transpose(states, 0),
+            velocity: transpose(states, NQ),
+            tyre_load_n: [col(), col()],
+            tyre_deflection_m: [col(), col()],
+            suspension_deflection_m: [col(), col()],
+            suspension_force_n: [col(), col()],
+            contact_force_n: col(),
+            ..Self::default()
+        };
+        let mut acc = Vec::with_capacity(n);
+        let mut nl = NonlinearResponse {
+            tyre_contact: [col(), col()],
+            seat_contact: col(),
+            damper_force_n: [col(), col()],
+            bump_stop_contact: [col(), col(), col()],
+            rebound_stop_contact: [col(), col(), col()],
+            events: NonlinearEvents::default(),
+        };
+        let mut meter = EnergyMeter::new(p, &model.laws, h);
+        let mut counter = EventCounter::default();
+        let susp = [link::FRONT_SUSPENSION, link::REAR_SUSPENSION];
+        let flag = |b: bool| if b { 1.0 } else { 0.0 };
+        for (k, x) in states.iter().enumerate() {
+            let u = input.samples[k];
+            let rate = input.rate(k);
+            let left = if k > 0 { input.rate(k - 1) } else { rate };
+            let LinkSample {
+                s,
+                v,
+                f,
+                acc: a,
+                acc_left,
+                flags: fl,
+            } = model.sample(x, &u, &left, &rate);
+            meter.push(k, x, input, &acc_left, &a);
+            counter.push(fl);
+            for i in 0..2 {
+                r.road_m[i].push(u[i]);
+                r.road_rate_m_s[i].push(rate[i]);
+                let tyre = link::FRONT_TYRE + i;
+                r.tyre_load_n[i].push(f[tyre]);
+                r.tyre_deflection_m[i].push(s[tyre]);
+                let j = susp[i];
+                r.suspension_deflection_m[i].push(-s[j]);
+                r.suspension_force_n[i].push(-(f[j] - model.laws[j].static_force_n));
+                nl.damper_force_n[i].push(-model.laws[j].damper_force(v[j]));
+                nl.tyre_contact[i].push(flag(fl.tyre_contact[i]));
+            }
+            for i in 0..3 {
+                nl.bump_stop_contact[i].push(flag(fl.bump_stop[i]));
+                nl.rebound_stop_contact[i].push(flag(fl.rebound_stop[i]));
+            }
+            nl.seat_contact.push(flag(fl.seat_contact));
+            r.contact_force_n.push(f[link::CUSHION]);
+            acc.push(a);
+        }
+        r.acceleration = transpose(&acc, 0);
+        r.dissipation = meter.finish(speed_m_s);
+        nl.events = counter.finish();
+        r.nonlinear = Some(nl);
+        r
+    }
+}
+
+/// Dissipation of a linear run from its sampled states and (right-continuous) accelerations.
+fn linear_dissipation(
+    model: &Model,
+    input: &SampledInput,
+    states: &[State],
+    acc: &[Vec6],
+    speed_m_s: f64,
+) -> Dissipation {
+    let mut meter = EnergyMeter::new(&model.params, &linear_laws(&model.params), input.step_s);
+    for (k, (x, a)) in states.iter().zip(acc).enumerate() {
+        // The tyre damping makes q̈ jump where the road rate does; the interval before the
+        // sample needs its own left-hand value.
+        let left = if k > 0 {
+            a + model.rate_accelerations(&(input.rate(k - 1) - input.rate(k)))
+        } else {
+            *a
+        };
+        meter.push(k, x, input, &left, a);
+    }
+    meter.finish(speed_m_s)
 }
 
 /// Components `offset..offset + 6` of a sequence of vectors as six columns, in cache-sized
@@ -362,11 +556,47 @@ pub struct Simulation {
     pub response: Response,
     /// Solver work counters.
     pub solver_stats: SolverStats,
+    /// The nonlinear model, for a run with nonlinear features (`model` then holds its linear
+    /// parameters, geometry and static loads).
+    pub nonlinear: Option<NonlinearModel>,
+}
+
+impl Simulation {
+    /// The method that integrated the run: the configured solver with `auto` resolved (exact
+    /// for the linear model, dopri5 for a nonlinear one).
+    pub fn solver_used(&self) -> crate::solver::SolverKind {
+        self.run.solver.kind.resolve(self.nonlinear.is_some())
+    }
 }
 
 /// Simulate the bus on `road` with `run`: validate everything, sample the wheel inputs,
 /// integrate with the chosen solver and collect every output.
+///
+/// The paper's nominal run — IK-301 on the default road at 80 km/h for 7 s, 1 kHz output:
+///
+/// ```
+/// use busdyn_core::assessment::RunMetrics;
+/// use busdyn_core::{BusParams, RunConfig, road, simulate};
+///
+/// let sim = simulate(&BusParams::ik301(), road::default_road(), &RunConfig::default())?;
+/// assert_eq!(sim.response.len(), 7001);
+/// // Static tyre loads by moment balance (docs/model.md, "Static tyre loads").
+/// let [front, rear] = sim.model.static_loads;
+/// assert!((front - 64_104.5).abs() < 0.05 && (rear - 108_547.6).abs() < 0.05);
+/// // ISO 2631-1 Wk-weighted r.m.s. of the driver's acceleration, m/s²: a good road.
+/// let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response)?;
+/// let aw = m.comfort.as_ref().expect("1 kHz suits the Wk filter").aw;
+/// assert!((0.1..0.5).contains(&aw));
+/// # Ok::<(), busdyn_core::BusdynError>(())
+/// ```
 pub fn simulate(params: &BusParams, road: &Profile, run: &RunConfig) -> Result<Simulation> {
+    run.validate()?;
+    crate::limits::check_memory(
+        "time histories of the run",
+        run.n_samples() as f64 * BYTES_PER_SAMPLE,
+        "use fewer samples (a larger dt or a shorter duration), or a sweep, which keeps only \
+         each case's metrics",
+    )?;
     let model = Model::new(params)?;
     let input = run.sample_input(road, params.wheelbase())?;
     let x0 = run.initial_state(&model, &input.samples[0])?;
@@ -374,7 +604,7 @@ pub fn simulate(params: &BusParams, road: &Profile, run: &RunConfig) -> Result<S
     let solver_stats = run
         .solver
         .integrate(&model, &input, &x0, &mut |_, x| states.push(*x))?;
-    let response = Response::from_states(&model, &input, &states);
+    let response = Response::from_states(&model, &input, &states, run.speed_m_s());
     if let Some(i) = response.displacement[dof::BODY]
         .iter()
         .position(|v| !v.is_finite())
@@ -389,5 +619,42 @@ pub fn simulate(params: &BusParams, road: &Profile, run: &RunConfig) -> Result<S
         run: *run,
         response,
         solver_stats,
+        nonlinear: None,
+    })
+}
+
+/// Simulate the bus with nonlinear characteristics `nonlinear` (docs/nonlinear.md). Neutral
+/// settings are the linear model and run exactly as [`simulate`]; otherwise the solver must be
+/// rk4, dopri5 or auto (dopri5).
+pub fn simulate_nonlinear(
+    params: &BusParams,
+    nonlinear: &Nonlinear,
+    road: &Profile,
+    run: &RunConfig,
+) -> Result<Simulation> {
+    if nonlinear.is_linear() {
+        return simulate(params, road, run);
+    }
+    let nl = NonlinearModel::new(params, nonlinear)?;
+    let model = Model::new(params)?;
+    let input = run.sample_input(road, params.wheelbase())?;
+    let x0 = run.initial_state(&model, &input.samples[0])?;
+    let mut states = Vec::with_capacity(input.len());
+    let solver_stats = run
+        .solver
+        .integrate_nonlinear(&nl, &input, &x0, &mut |_, x| states.push(*x))?;
+    if let Some(k) = states.iter().position(|x| !x.iter().all(|v| v.is_finite())) {
+        return Err(BusdynError::Numerical {
+            what: run.solver.kind.resolve(true).name().into(),
+            message: format!("non-finite state at t = {} s", k as f64 * run.dt_s),
+        });
+    }
+    let response = Response::from_nonlinear_states(&nl, &input, &states, run.speed_m_s());
+    Ok(Simulation {
+        model,
+        run: *run,
+        response,
+        solver_stats,
+        nonlinear: Some(nl),
     })
 }

@@ -198,6 +198,8 @@ pub struct ComfortMetrics {
     pub tau_s: f64,
     /// R.m.s. of the input as given (unweighted, mean included).
     pub rms_unweighted: f64,
+    /// Mean of the input as given (a static offset such as gravity), in its unit.
+    pub mean_unweighted: f64,
     /// Weighted r.m.s. a_w from the time-domain filter ([`Weighting::design`]).
     pub aw: f64,
     /// Weighted r.m.s. from the exact analog |W|² on the record's FFT grid
@@ -235,13 +237,35 @@ pub struct ComfortMetrics {
 }
 
 impl ComfortMetrics {
+    /// A warning when the record carries a large static offset (its mean exceeds 0.5 m/s² and
+    /// its own fluctuation): often gravity in an accelerometer record. The weighting removes it,
+    /// but the record may also be in the wrong unit or on the wrong axis.
+    pub fn offset_warning(&self) -> Option<String> {
+        let mean = self.mean_unweighted;
+        let fluct = (self.rms_unweighted.powi(2) - mean * mean).max(0.0).sqrt();
+        (mean.abs() > 0.5 && mean.abs() > fluct).then(|| {
+            format!(
+                "the record has a static offset of {mean:.3} (mean) against a fluctuation of \
+                 {fluct:.3} (r.m.s. about the mean): gravity in the signal? The {} weighting \
+                 removes it (the filter starts at the record's mean), but check the unit \
+                 and the axis",
+                self.weighting
+            )
+        })
+    }
+
     /// Weights `signal` (unweighted acceleration sampled at `fs_hz`) with `w` and evaluates it.
     ///
-    /// The time-domain filter starts from rest (the signal is taken as zero before its first
-    /// sample), which suits a simulation that starts from equilibrium; for a record that does
-    /// not, drop the first seconds (≈ 5 s for the 0.4 Hz high-pass; iso2631.md §5.3) before
-    /// calling. Errors: fs not positive and finite; fewer samples than one τ = 1 s window
-    /// (round(fs) samples, at least 2); a non-finite sample (its index is reported); fs below
+    /// The time-domain filter starts in the steady state of the record's mean (as if the
+    /// signal had held its mean before the record began). Every ISO 2631-1 weighting blocks DC,
+    /// so this is the same as removing the mean and starting from rest: a constant offset such
+    /// as gravity on a DC-coupled accelerometer adds nothing, ISO 2631-1 evaluates the
+    /// vibration about the static value, and the frequency-domain `aw_freq` (which removes the
+    /// mean) counts the same signal. A record that starts in motion still shows a start-up
+    /// transient; drop its first seconds (about 5 s for the 0.4 Hz high-pass of Wk) before
+    /// calling (docs/metrics.md, "The digital filter"). `mean_unweighted` and
+    /// [`Self::offset_warning`] report a large offset. Errors: fs not positive and finite; fewer
+    /// samples than one τ = 1 s window (round(fs) samples, at least 2); a non-finite sample (its index is reported); fs below
     /// [`Weighting::min_sample_rate_hz`].
     pub fn compute(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<Self> {
         let what = format!("{w} comfort metrics");
@@ -254,7 +278,8 @@ impl ComfortMetrics {
             n_tau.max(2),
             &format!("one τ = {tau_s} s running-r.m.s. window at fs = {fs_hz} Hz"),
         )?;
-        let weighted = w.design(fs_hz)?.apply(signal);
+        let mean = signal.iter().sum::<f64>() / signal.len() as f64;
+        let weighted = w.design(fs_hz)?.apply_with_history(signal, mean);
 
         let n = signal.len();
         let duration_s = n as f64 / fs_hz;
@@ -278,6 +303,7 @@ impl ComfortMetrics {
             duration_s,
             tau_s,
             rms_unweighted: stats::rms(signal)?,
+            mean_unweighted: mean,
             aw,
             aw_freq: freq_domain::weighted_rms_freq(signal, fs_hz, w)?,
             mtvv: mtvv_lin,

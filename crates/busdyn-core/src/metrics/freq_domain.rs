@@ -1,6 +1,7 @@
 //! Frequency weighting in the frequency domain: the exact analog response applied on the FFT
 //! grid of the whole record. No bilinear warping, no sample-rate limit, no start-up transient —
-//! the reference against which the time-domain filter is checked (iso2631.md §5.2).
+//! the reference against which the time-domain filter is checked (docs/metrics.md,
+//! "Frequency-domain a_w").
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -153,5 +154,40 @@ fn fft_error(what: &str, e: realfft::FftError) -> BusdynError {
     BusdynError::Numerical {
         what: what.to_string(),
         message: format!("FFT failed: {e}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fast_len_is_the_next_number_with_prime_factors_2_3_5() {
+        // Independent route: every 2^a 3^b 5^c up to 2·10⁶, sorted; the answer for n is the first
+        // of them ≥ max(n, 2).
+        let top = 2_000_000usize;
+        let mut smooth = Vec::new();
+        let mut p2 = 1;
+        while p2 <= top {
+            let mut p3 = p2;
+            while p3 <= top {
+                let mut p5 = p3;
+                while p5 <= top {
+                    smooth.push(p5);
+                    p5 *= 5;
+                }
+                p3 *= 3;
+            }
+            p2 *= 2;
+        }
+        smooth.sort_unstable();
+        let next = |n: usize| smooth[smooth.partition_point(|&m| m < n.max(2))];
+        for n in (0..=20_000).chain([1_000_001, 1_048_577, 1_999_999]) {
+            assert_eq!(fast_len(n), next(n), "n = {n}");
+        }
+        // The nominal run's 7 001 samples pad to 7 200 = 2⁵·3²·5²; 1 001 to 1 024.
+        assert_eq!(fast_len(7001), 7200);
+        assert_eq!(fast_len(1001), 1024);
+        assert_eq!(fast_len(0), 2);
     }
 }

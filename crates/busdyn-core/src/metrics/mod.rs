@@ -1,6 +1,7 @@
 //! Metrics: pure functions that turn time histories into the figures the paper and ISO 2631-1
-//! report (DESIGN.md §5). Nothing here knows about the bus model; every function takes plain
-//! slices with their sample rate and returns plain data or a [`BusdynError`](crate::BusdynError).
+//! report (see docs/metrics.md). Nothing here knows about the bus model; every function takes
+//! plain slices with their sample rate and returns plain data or a
+//! [`BusdynError`](crate::BusdynError).
 //!
 //! - [`stats`]: the paper's Table 3 statistics and a numpy-compatible percentile;
 //! - [`weighting`]: ISO 2631-1 / ISO 8041 frequency weightings (analog cascade and the digital

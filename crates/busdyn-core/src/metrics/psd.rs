@@ -1,5 +1,6 @@
 //! Power spectral density by Welch's method (averaged modified periodograms), one-sided, in
-//! units²/Hz, with the conventions of MATLAB `pwelch` and SciPy `welch` (iso2631.md §6):
+//! units²/Hz, with the conventions of MATLAB `pwelch` and SciPy `welch` (docs/metrics.md,
+//! "Welch power spectral density"):
 //! segments of L samples starting every L − overlap samples (trailing samples that do not fill a
 //! segment are dropped), each detrended, windowed, zero-padded to nfft and transformed;
 //! G(f_k) = c_k·mean |FFT(w·x)|² / (fs·Σw²) at f_k = k·fs/nfft, k = 0..=nfft/2, with c_k = 2
@@ -244,6 +245,21 @@ impl Psd {
 /// Welch PSD of `x` sampled at `fs_hz` (see the module docs for the exact definition). Errors
 /// for fs ≤ 0, a non-finite sample (index reported), or a configuration that does not fit the
 /// record (segment_len < 2 or > N, overlap ≥ segment_len, nfft < segment_len).
+///
+/// A sine of amplitude A has power A²/2 (Parseval), all of it at its frequency:
+///
+/// ```
+/// use busdyn_core::metrics::psd::{WelchConfig, welch};
+///
+/// let (fs, a, f0) = (1000.0, 2.0, 50.0);
+/// let x: Vec<f64> = (0..10_000)
+///     .map(|i| a * (2.0 * std::f64::consts::PI * f0 * i as f64 / fs).sin())
+///     .collect();
+/// let psd = welch(&x, fs, &WelchConfig::scipy_like(1000))?; // Hann, 1 Hz bins
+/// assert!((psd.total_power() - a * a / 2.0).abs() < 1e-9);
+/// assert!((psd.band_power(49.0, 51.0) - a * a / 2.0).abs() < 1e-9);
+/// # Ok::<(), busdyn_core::BusdynError>(())
+/// ```
 pub fn welch(x: &[f64], fs_hz: f64, cfg: &WelchConfig) -> Result<Psd> {
     let what = "Welch PSD";
     validate::sample_rate(what, fs_hz)?;

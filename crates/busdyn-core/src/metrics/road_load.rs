@@ -1,7 +1,7 @@
-//! Road-load figures of a tyre/axle load history (reference/fuel_damage.md §2–3): dynamic load
-//! coefficient, crest factor, Eisenmann's dynamic road stress factor, the n-th power mean damage
-//! factor, loss of contact, and the 95th-percentile aggregate-force (spatial) damage factor of
-//! two axles.
+//! Road-load figures of a tyre/axle load history (docs/metrics.md, "Road load per axle"): dynamic
+//! load coefficient, crest factor, Eisenmann's dynamic road stress factor, the n-th power mean
+//! damage factor, loss of contact, and the 95th-percentile aggregate-force (spatial) damage factor
+//! of two axles.
 
 use serde::Serialize;
 
@@ -50,7 +50,12 @@ fn check_exponent(n: f64) -> Result<()> {
 fn clipped_pow(z: f64, n: f64) -> f64 {
     // Whole exponents (the usual 2, 4, 6) by repeated multiplication: 5–10× faster than powf
     // in sweeps that evaluate millions of samples, and exact to rounding.
-    if n.fract() == 0.0 && n <= 64.0 {
+    if n == 4.0 {
+        // The fourth-power law of every sweep row: the same two squarings powi does.
+        let z = z.max(0.0);
+        let z2 = z * z;
+        z2 * z2
+    } else if n.fract() == 0.0 && n <= 64.0 {
         z.max(0.0).powi(n as i32)
     } else {
         z.max(0.0).powf(n)
@@ -97,10 +102,10 @@ pub fn eisenmann_factor(dlc: f64) -> f64 {
 }
 
 /// E[(1 + s·ξ)^n] for ξ ~ N(0, 1) and integer `n`: Σ_{k even ≤ n} C(n, k)·s^k·(k − 1)!!
-/// (fuel_damage.md §3.2). n = 4 gives Eisenmann's factor, n = 2 gives 1 + s², n = 6 gives
-/// 1 + 15s² + 45s⁴ + 15s⁶. (This is the unclipped Gaussian moment; for the small DLCs of road
-/// vehicles the probability of a negative load is negligible.) Errors for a negative or
-/// non-finite `dlc`.
+/// (docs/metrics.md, "Road load per axle"). n = 4 gives Eisenmann's factor, n = 2 gives
+/// 1 + s², n = 6 gives 1 + 15s² + 45s⁴ + 15s⁶. (This is the unclipped Gaussian moment; for the
+/// small DLCs of road vehicles the probability of a negative load is negligible.) Errors for a
+/// negative or non-finite `dlc`.
 pub fn gaussian_eisenmann_n(dlc: f64, n: u32) -> Result<f64> {
     if !(dlc.is_finite() && dlc >= 0.0) {
         return Err(BusdynError::invalid(
@@ -125,7 +130,8 @@ pub fn gaussian_eisenmann_n(dlc: f64, n: u32) -> Result<f64> {
 }
 
 /// The 95th percentile of the normalised aggregate force of two axles over the road
-/// (Cebon's aggregate-force criterion; fuel_damage.md §3.3). See [`spatial_damage_percentile`].
+/// (Cebon's aggregate-force criterion; docs/metrics.md, "Road load per axle"). See
+/// [`spatial_damage_percentile`].
 pub fn spatial_damage_95(
     front_n: &[f64],
     front_static_n: f64,
@@ -157,7 +163,8 @@ pub fn spatial_damage_95(
 /// Negative loads count as 0. The percentile is numpy's default (linear interpolation between
 /// order statistics, [`stats::percentile`]).
 ///
-/// Errors for empty or non-finite histories, non-positive static loads, exponent, dt or a
+/// Errors for empty or non-finite histories, histories of different lengths, non-positive
+/// static loads, exponent, dt or a
 /// negative delay, `q` outside 0–100, or records too short for the rear axle to reach any
 /// location the front axle covered (the message says how many rear samples are needed).
 #[allow(clippy::too_many_arguments)]
@@ -195,6 +202,14 @@ pub fn spatial_damage_percentile(
         1,
         "one load value at least",
     )?;
+    if front_n.len() != rear_n.len() {
+        // Two records of one run share their time grid; different lengths mean they do not.
+        return Err(BusdynError::invalid(
+            "axle load histories",
+            format!("{} front and {} rear samples", front_n.len(), rear_n.len()),
+            "front and rear loads of the same run, sampled on one time grid (equal lengths)",
+        ));
+    }
 
     let shift = delay_s / dt_s; // rear index offset, in samples
     let last_rear = (rear_n.len() - 1) as f64;

@@ -21,7 +21,50 @@ pub struct Biquad {
     pub a: [f64; 2],
 }
 
+/// Bilinear-transform constant c (s = c·(1 − z⁻¹)/(1 + z⁻¹)) that maps the analog frequency
+/// `f_hz` exactly onto the same digital frequency at sample rate `fs_hz` (any consistent units:
+/// cycles/m and samples/m for a road profile).
+pub fn prewarp(f_hz: f64, fs_hz: f64) -> f64 {
+    let w = 2.0 * PI * f_hz;
+    w / (w / (2.0 * fs_hz)).tan()
+}
+
 impl Biquad {
+    /// Bilinear transform with constant `c` of the analog section
+    /// `(n2 s² + n1 s + n0)/(d2 s² + d1 s + d0)` (descending powers of s, ω in rad/s).
+    pub fn bilinear(num: [f64; 3], den: [f64; 3], c: f64) -> Self {
+        let [n2, n1, n0] = num;
+        let [d2, d1, d0] = den;
+        let c2 = c * c;
+        let a0 = d2 * c2 + d1 * c + d0;
+        Self {
+            b: [
+                (n2 * c2 + n1 * c + n0) / a0,
+                2.0 * (n0 - n2 * c2) / a0,
+                (n2 * c2 - n1 * c + n0) / a0,
+            ],
+            a: [2.0 * (d0 - d2 * c2) / a0, (d2 * c2 - d1 * c + d0) / a0],
+        }
+    }
+
+    /// Bilinear transform with constant `c` of the first-order analog section
+    /// `(n1 s + n0)/(d1 s + d0)`, as a biquad with b2 = a2 = 0 (the second-order formula would
+    /// leave a pole and a zero on z = −1).
+    pub fn bilinear_first_order(num: [f64; 2], den: [f64; 2], c: f64) -> Self {
+        let [n1, n0] = num;
+        let [d1, d0] = den;
+        let a0 = d1 * c + d0;
+        Self {
+            b: [(n1 * c + n0) / a0, (n0 - n1 * c) / a0, 0.0],
+            a: [(d0 - d1 * c) / a0, 0.0],
+        }
+    }
+
+    /// Gain at zero frequency, H(z = 1).
+    pub fn dc_gain(&self) -> f64 {
+        (self.b[0] + self.b[1] + self.b[2]) / (1.0 + self.a[0] + self.a[1])
+    }
+
     /// Frequency response at `f_hz` for sample rate `fs_hz`: H(e^{j2πf/fs}).
     pub fn response(&self, f_hz: f64, fs_hz: f64) -> Complex<f64> {
         let z1 = Complex::from_polar(1.0, -2.0 * PI * f_hz / fs_hz);
@@ -34,6 +77,25 @@ impl Biquad {
     pub fn is_stable(&self) -> bool {
         let [a1, a2] = self.a;
         a2.abs() < 1.0 && a1.abs() < 1.0 + a2
+    }
+
+    /// Filter `x` in place starting in the steady state of a constant input `u0` held before
+    /// the first sample (transposed direct form II); returns that steady output, G(1)·u0, which
+    /// is the steady input of the next section of a cascade.
+    fn run_from(&self, x: &mut [f64], u0: f64) -> f64 {
+        let [b0, b1, b2] = self.b;
+        let [a1, a2] = self.a;
+        let y0 = self.dc_gain() * u0;
+        let mut s2 = b2 * u0 - a2 * y0;
+        let mut s1 = b1 * u0 - a1 * y0 + s2;
+        for v in x.iter_mut() {
+            let u = *v;
+            let y = b0 * u + s1;
+            s1 = b1 * u - a1 * y + s2;
+            s2 = b2 * u - a2 * y;
+            *v = y;
+        }
+        y0
     }
 }
 
@@ -99,6 +161,55 @@ impl SosFilter {
                 s2 = b2 * u - a2 * y;
                 *v = y;
             }
+        }
+    }
+
+    /// Filters `x` as if the input had held the value `before` forever before its first sample
+    /// (the filter starts in that steady state). With `before` = the record's mean, a constant
+    /// offset (gravity on an accelerometer) causes no start-up transient; with `before` = 0 this
+    /// is exactly [`apply`](Self::apply).
+    pub fn apply_with_history(&self, x: &[f64], before: f64) -> Vec<f64> {
+        let mut y = x.to_vec();
+        // The input of each section at steady state: `before` times the DC gains ahead of it.
+        let mut u0 = before;
+        for s in &self.sections {
+            u0 = s.run_from(&mut y, u0);
+        }
+        y
+    }
+
+    /// Zero-phase (forward–backward) filtering of `x`: the filter runs forward, then backward
+    /// over the reversed output, so the phase cancels and the magnitude response is |H|² (a
+    /// Butterworth's −3 dB cut-off becomes a gain of 0.5). To tame the start-up transients at
+    /// both ends, `x` is extended by `pad` samples of its odd reflection about each end value
+    /// (2·x₀ − x_k) and each pass starts in the steady state for the first input value
+    /// (as SciPy's `sosfiltfilt` does); `pad` is clamped to N − 1. Output has the length of `x`.
+    pub fn apply_zero_phase(&self, x: &[f64], pad: usize) -> Vec<f64> {
+        let n = x.len();
+        if n == 0 {
+            return Vec::new();
+        }
+        let pad = pad.min(n - 1);
+        let (first, last) = (x[0], x[n - 1]);
+        let mut ext = Vec::with_capacity(n + 2 * pad);
+        ext.extend((1..=pad).rev().map(|k| 2.0 * first - x[k]));
+        ext.extend_from_slice(x);
+        ext.extend((1..=pad).map(|k| 2.0 * last - x[n - 1 - k]));
+        self.run_from_steady_state(&mut ext);
+        ext.reverse();
+        self.run_from_steady_state(&mut ext);
+        ext.reverse();
+        ext.drain(..pad);
+        ext.truncate(n);
+        ext
+    }
+
+    /// Runs the cascade over `x` in place, each section starting in the state it would have
+    /// after a long constant input equal to its first input sample.
+    fn run_from_steady_state(&self, x: &mut [f64]) {
+        for s in &self.sections {
+            let u0 = x.first().copied().unwrap_or(0.0);
+            s.run_from(x, u0);
         }
     }
 

@@ -3,6 +3,11 @@
 use super::Profile;
 use crate::error::{BusdynError, Result};
 
+/// Largest point spacing, as a fraction of the bump's base length, that [`Bump::apply`]
+/// accepts: at spacing L/8 linear interpolation between the points stays within
+/// h·π²/256 ≈ 3.9 % of the height h of the exact cosine (error bound f''·Δx²/8).
+pub const BUMP_MAX_SPACING_FRACTION: f64 = 0.125;
+
 /// A cosine bump (or, with negative height, a pothole):
 /// `Δz(x) = h/2 · (1 − cos(2π (x − x_c + L/2)/L))` for `|x − x_c| ≤ L/2`, zero elsewhere.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,7 +57,11 @@ impl Bump {
         }
     }
 
-    /// The profile with this bump added to every track; the bump must lie on the profile.
+    /// The profile with this bump added to every track; the bump must lie on the profile and be
+    /// resolved by its points (at most [`BUMP_MAX_SPACING_FRACTION`] of the base length apart
+    /// within the bump, so linear interpolation keeps its shape to 3.9 % of its height): a bump on a coarse
+    /// profile would silently vanish between two points. The bump is recorded in
+    /// [`Profile::features`].
     pub fn apply(&self, p: &Profile) -> Result<Profile> {
         self.validate()?;
         let (a, b) = p.span();
@@ -67,6 +76,45 @@ impl Bump {
                 format!("within the profile, {a}..{b} m"),
             ));
         }
-        Ok(p.map_tracks(|x, z| x.iter().zip(z).map(|(&xi, &zi)| zi + self.at(xi)).collect()))
+        // Widest gap between points that touches the bump's base.
+        let d = &p.distance_m;
+        let first = d.partition_point(|&v| v <= lo).saturating_sub(1);
+        let last = d.partition_point(|&v| v < hi).min(d.len() - 1);
+        let widest = d[first..=last]
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(0.0, f64::max);
+        let allowed = BUMP_MAX_SPACING_FRACTION * self.length_m;
+        if widest > allowed * (1.0 + 1e-9) {
+            return Err(BusdynError::invalid(
+                "bump length (m)",
+                self.length_m,
+                format!(
+                    "resolved by the profile: its points are {widest} m apart at the bump, but a \
+                     {} m bump needs a spacing of at most {allowed} m (1/8 of its length); \
+                     resample the profile to {allowed} m or finer first, or make the bump longer",
+                    self.length_m
+                ),
+            ));
+        }
+        Ok(
+            p.map_tracks(|x, z| x.iter().zip(z).map(|(&xi, &zi)| zi + self.at(xi)).collect())
+                .with_feature(self.describe()),
+        )
+    }
+
+    /// The bump in words, e.g. `bump 0.04 m x 8 m at 80 m` (`pothole …` when negative).
+    pub fn describe(&self) -> String {
+        let what = if self.height_m < 0.0 {
+            "pothole"
+        } else {
+            "bump"
+        };
+        format!(
+            "{what} {} m x {} m at {} m",
+            self.height_m.abs(),
+            self.length_m,
+            self.center_m
+        )
     }
 }

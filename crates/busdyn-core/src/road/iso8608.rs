@@ -1,4 +1,4 @@
-//! ISO 8608 synthetic road profiles (reference/road.md §1): displacement PSD
+//! ISO 8608 synthetic road profiles (docs/excitation.md, "ISO 8608 synthesis"): displacement PSD
 //! `Gd(n) = Gd(n0)·(n/n0)^(−w)`, n0 = 0.1 cycles/m, realised as a sum of cosines on the FFT grid
 //! with deterministic amplitudes `A_k = sqrt(2·Gd(n_k)·Δn)` and seeded uniform random phases.
 //!
@@ -14,6 +14,7 @@ use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 
 use super::Profile;
+use super::coherence::{DEFAULT_BUS_TRACK_WIDTH_M, isotropic_coherence};
 use crate::error::{BusdynError, Result};
 
 /// Reference spatial frequency n0, cycles/m.
@@ -53,7 +54,11 @@ impl RoadClass {
         Self::H,
     ];
 
-    /// Geometric-mean Gd(n0) of the class, m³ (ISO 8608 Table; road.md §1.2).
+    /// Class letters, best first (accepted in either case).
+    pub const NAMES: [&'static str; 8] = ["A", "B", "C", "D", "E", "F", "G", "H"];
+
+    /// Geometric-mean Gd(n0) of the class, m³ (ISO 8608 class table; docs/excitation.md, "ISO 8608
+    /// synthesis").
     pub fn gd_n0(self) -> f64 {
         16e-6 * 4f64.powi(self as i32)
     }
@@ -114,19 +119,37 @@ pub struct Iso8608 {
     pub spacing_m: f64,
     /// Seed of the phase generator (ChaCha8, the same numbers on every platform).
     pub seed: u64,
+    /// Number of wheel tracks: 1, or 2 for correlated left and right tracks whose average
+    /// drives the in-plane model (the left track is the one-track road of the same seed).
+    pub tracks: u8,
+    /// Distance between the two tracks B, m (coherence model; see
+    /// [`isotropic_coherence`](super::isotropic_coherence)).
+    pub track_width_m: f64,
 }
 
 impl Iso8608 {
-    /// A class-table road: w = 2 and the class-table band 0.011–2.83 cycles/m (road.md §1.3).
+    /// A class-table road: w = 2 and the class-table band 0.011–2.83 cycles/m (docs/excitation.md,
+    /// "ISO 8608 synthesis").
     pub fn class(class: RoadClass, length_m: f64, spacing_m: f64, seed: u64) -> Self {
         Self {
             gd_n0: class.gd_n0(),
-            waviness: 2.0,
-            n_min: 0.011,
-            n_max: 2.83,
+            waviness: crate::defaults::WAVINESS,
+            n_min: crate::defaults::N_MIN_CYCLES_M,
+            n_max: crate::defaults::N_MAX_CYCLES_M,
             length_m,
             spacing_m,
             seed,
+            tracks: 1,
+            track_width_m: DEFAULT_BUS_TRACK_WIDTH_M,
+        }
+    }
+
+    /// The same road with two correlated tracks `track_width_m` apart.
+    pub fn two_tracks(self, track_width_m: f64) -> Self {
+        Self {
+            tracks: 2,
+            track_width_m,
+            ..self
         }
     }
 
@@ -153,6 +176,16 @@ impl Iso8608 {
         pos("ISO 8608 length (m)", self.length_m)?;
         pos("ISO 8608 spacing (m)", self.spacing_m)?;
         pos("ISO 8608 n_min (cycles/m)", self.n_min)?;
+        if self.seed > crate::defaults::MAX_SEED {
+            return Err(BusdynError::invalid(
+                "ISO 8608 seed",
+                self.seed,
+                format!(
+                    "a whole number from 0 to {} (2^53 - 1)",
+                    crate::defaults::MAX_SEED
+                ),
+            ));
+        }
         if !(self.waviness.is_finite() && (0.0..=5.0).contains(&self.waviness)) {
             return Err(BusdynError::invalid(
                 "ISO 8608 waviness w",
@@ -171,6 +204,34 @@ impl Iso8608 {
                     self.n_min
                 ),
             ));
+        }
+        if !matches!(self.tracks, 1 | 2) {
+            return Err(BusdynError::invalid(
+                "ISO 8608 tracks",
+                self.tracks,
+                "1 (one track) or 2 (left and right)",
+            ));
+        }
+        if self.tracks == 2 {
+            if !(self.track_width_m.is_finite()
+                && self.track_width_m > 0.0
+                && self.track_width_m <= 10.0)
+            {
+                return Err(BusdynError::invalid(
+                    "ISO 8608 track width (m)",
+                    self.track_width_m,
+                    format!(
+                        "a distance in (0, 10] m between the wheel tracks ({DEFAULT_BUS_TRACK_WIDTH_M} m for a bus)"
+                    ),
+                ));
+            }
+            if self.waviness < 0.5 {
+                return Err(BusdynError::invalid(
+                    "ISO 8608 waviness w for two tracks",
+                    self.waviness,
+                    "at least 0.5 (the isotropic coherence model needs w > 0)",
+                ));
+            }
         }
         if self.n_points() < 4 {
             return Err(BusdynError::invalid(
@@ -200,35 +261,59 @@ impl Iso8608 {
         let dx = self.spacing_m;
         let dn = 1.0 / (n as f64 * dx);
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-        let mut spec = vec![Complex::new(0.0, 0.0); n / 2 + 1];
-        for (k, c) in spec.iter_mut().enumerate().take(n / 2).skip(1) {
+        // The right track's phase signs come from a separate stream, so the left track is the
+        // one-track road of the same seed.
+        let mut signs = ChaCha8Rng::seed_from_u64(self.seed);
+        signs.set_stream(1);
+        let mut left = vec![Complex::new(0.0, 0.0); n / 2 + 1];
+        let mut right = (self.tracks == 2).then(|| left.clone());
+        for k in 1..n / 2 {
             // Draw a phase for every bin, in band or not, so the band does not change the phases.
             let phi = 2.0 * PI * uniform(&mut rng);
+            let flip = signs.next_u64() >> 63 == 1;
             let nk = k as f64 * dn;
             if nk >= self.n_min && nk <= self.n_max {
                 // Unnormalised inverse real FFT: x_j = Σ 2 Re(X_k e^{i2πkj/N}), so X_k = A_k/2.
-                let amp = (2.0 * self.psd(nk) * dn).sqrt();
-                *c = Complex::from_polar(0.5 * amp, phi);
+                let amp = 0.5 * (2.0 * self.psd(nk) * dn).sqrt();
+                left[k] = Complex::from_polar(amp, phi);
+                if let Some(r) = right.as_mut() {
+                    // Same amplitude, phase shifted by ±arccos γ: Re(X_L X_R*) = γ|X|², so the
+                    // ensemble coherence is γ and both periodograms stay exactly on target.
+                    let theta = isotropic_coherence(nk, self.track_width_m, self.waviness).acos();
+                    let shift = if flip { -theta } else { theta };
+                    r[k] = Complex::from_polar(amp, phi + shift);
+                }
             }
         }
         let mut planner = RealFftPlanner::<f64>::new();
         let c2r = planner.plan_fft_inverse(n);
-        let mut out = c2r.make_output_vec();
-        c2r.process(&mut spec, &mut out)
-            .map_err(|e| BusdynError::Numerical {
-                what: "ISO 8608 inverse FFT".into(),
-                message: e.to_string(),
-            })?;
-        out.truncate(npts);
-        let x = (0..npts).map(|i| i as f64 * dx).collect();
-        Profile::new(
-            x,
-            out,
-            format!(
-                "ISO 8608 Gd(n0)={:.3e} m^3 w={} seed={}",
-                self.gd_n0, self.waviness, self.seed
-            ),
-        )
+        let to_space = |spec: &mut [Complex<f64>]| -> Result<Vec<f64>> {
+            let mut out = c2r.make_output_vec();
+            c2r.process(spec, &mut out)
+                .map_err(|e| BusdynError::Numerical {
+                    what: "ISO 8608 inverse FFT".into(),
+                    message: e.to_string(),
+                })?;
+            out.truncate(npts);
+            Ok(out)
+        };
+        let z_left = to_space(&mut left)?;
+        let x: Vec<f64> = (0..npts).map(|i| i as f64 * dx).collect();
+        let mut source = format!(
+            "ISO 8608 Gd(n0)={:.3e} m^3 w={} seed={}",
+            self.gd_n0, self.waviness, self.seed
+        );
+        match right {
+            Some(mut r) => {
+                let z_right = to_space(&mut r)?;
+                source.push_str(&format!(
+                    " two tracks {} m apart (isotropic coherence)",
+                    self.track_width_m
+                ));
+                Profile::two_track(x, z_left, z_right, source)
+            }
+            None => Profile::new(x, z_left, source),
+        }
     }
 }
 

@@ -1,18 +1,44 @@
-//! Road profiles (DESIGN.md §3): elevation against distance, from CSV files, ISO 8608 synthesis
-//! and features, with the moving-average band-pass filter the paper applied.
+//! Road profiles (see docs/roads.md): elevation against distance, from CSV and ERD files or
+//! ISO 8608 synthesis (one or two tracks), with features (bumps) and wavelength filters, and
+//! their analysis: IRI, displacement PSD and ISO 8608 class.
 
-mod csv_io;
+mod butterworth;
+mod coherence;
 mod default_road;
 mod features;
 mod filter;
+mod info;
+mod iri;
 mod iso8608;
+mod options;
 mod profile;
 mod spec;
+mod spectrum;
 
-pub use csv_io::{profile_from_csv_str, profile_to_csv_string};
-pub use default_road::{DEFAULT_ROAD_CSV, DEFAULT_ROAD_LABEL, default_road, generate_default_road};
+pub use crate::io::erd::{profile_from_erd_str, profile_to_erd_string};
+pub use crate::io::road_csv::{profile_from_csv_str, profile_to_csv_string};
+pub use butterworth::MAX_BUTTERWORTH_ORDER;
+pub use coherence::{DEFAULT_BUS_TRACK_WIDTH_M, isotropic_coherence};
+pub use default_road::{
+    DEFAULT_ROAD_CSV, DEFAULT_ROAD_LABEL, DEFAULT_ROAD_SOURCE, default_road, generate_default_road,
+};
+pub use features::BUMP_MAX_SPACING_FRACTION;
 pub use features::Bump;
-pub use filter::{MovingAverageBandPass, moving_average};
-pub use iso8608::{Iso8608, RoadClass};
-pub use profile::{Profile, ProfileCursor};
+pub use filter::{
+    IRI_MOVING_AVERAGE_M, MovingAverageBandPass, ProfileFilter, moving_average,
+    moving_average_gain, moving_average_points,
+};
+pub use info::RoadInfo;
+pub use iri::{
+    GOLDEN_CAR_C, GOLDEN_CAR_K1, GOLDEN_CAR_K2, GOLDEN_CAR_MU, IRI_INIT_LENGTH_M,
+    IRI_MAX_SPACING_M, IRI_SPEED_M_S, IriInit, IriSegment, IriSteps, ProfileIri, RoadSegment,
+    golden_car_matrices, iri_m_km, prefilter_points,
+};
+pub use iso8608::{Iso8608, N0, RoadClass};
+pub use options::{Road, RoadOptions, Roughness, iso8608};
+pub use profile::{
+    MAX_ABS_DISTANCE_M, MAX_ABS_ELEVATION_M, MAX_POINTS, Profile, ProfileCursor,
+    UNIFORM_SPACING_TOLERANCE,
+};
 pub use spec::RoadSpec;
+pub use spectrum::{ClassBand, ISO8608_FIT_BAND, Iso8608Fit, MIN_FIT_BANDS, RoadPsd, class_limits};

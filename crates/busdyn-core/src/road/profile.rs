@@ -1,5 +1,12 @@
 use crate::error::{BusdynError, Result};
 
+/// Largest |elevation| a profile may hold, m. Real road profiles stay within a few hundred
+/// metres of any datum; the limit keeps averages, slopes and PSDs far from overflow (an
+/// elevation of 1e300 would otherwise surface later as `inf`).
+pub const MAX_ABS_ELEVATION_M: f64 = 1e3;
+/// Largest |distance| along a profile, m (10 000 km): any real road, with room to spare.
+pub const MAX_ABS_DISTANCE_M: f64 = 1e7;
+
 /// A longitudinal road profile: elevation against distance along the road.
 ///
 /// `elevation_m` is the track that drives the in-plane model: for a two-track profile it is the
@@ -14,6 +21,13 @@ pub struct Profile {
     pub tracks_m: Option<(Vec<f64>, Vec<f64>)>,
     /// Where the profile came from, for messages and output headers.
     pub source: String,
+    /// Every feature and filter applied since it was read or generated, in order
+    /// (e.g. `bump 0.04 m x 8 m at 80 m`), so its description names them all.
+    pub features: Vec<String>,
+    /// Spatial-frequency band [n_lo, n_hi] (cycles/m) that the wavelength filters applied to
+    /// the profile pass with at least half their power (−3 dB), or `None` if it was not
+    /// filtered; the ISO 8608 fit keeps to it (a filter's stop band is not road roughness).
+    pub pass_band_cycles_m: Option<[f64; 2]>,
 }
 
 impl Profile {
@@ -30,6 +44,8 @@ impl Profile {
             elevation_m,
             tracks_m: None,
             source,
+            features: Vec::new(),
+            pass_band_cycles_m: None,
         })
     }
 
@@ -53,6 +69,8 @@ impl Profile {
             elevation_m: avg,
             tracks_m: Some((left_m, right_m)),
             source,
+            features: Vec::new(),
+            pass_band_cycles_m: None,
         })
     }
 
@@ -91,27 +109,140 @@ impl Profile {
         Some(self.elevation_m[i] + t * (self.elevation_m[i + 1] - self.elevation_m[i]))
     }
 
-    /// One-line description for summaries: the default road's label (which says it is a
-    /// synthetic stand-in) when this is the shipped default road, else source, points, length.
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.distance_m.len()
+    }
+
+    /// Always false: a profile has at least two points.
+    pub fn is_empty(&self) -> bool {
+        self.distance_m.is_empty()
+    }
+
+    /// Number of tracks: 1, or 2 for a left/right profile.
+    pub fn n_tracks(&self) -> usize {
+        if self.tracks_m.is_some() { 2 } else { 1 }
+    }
+
+    /// The constant point spacing, m, or `None` when the spacing varies by more than 0.1 %
+    /// of the mean (IRI and the PSD need a uniform grid: see [`Profile::resampled`]).
+    pub fn uniform_spacing(&self) -> Option<f64> {
+        let dx = self.mean_spacing();
+        let tol = UNIFORM_SPACING_TOLERANCE * dx;
+        self.distance_m
+            .windows(2)
+            .all(|w| ((w[1] - w[0]) - dx).abs() <= tol)
+            .then_some(dx)
+    }
+
+    /// The profile linearly interpolated onto a uniform grid of `spacing_m` from its first
+    /// point (the last point is dropped if the length is not a whole number of spacings).
+    /// Every track is resampled; the resampling is recorded in [`features`](Self::features).
+    pub fn resampled(&self, spacing_m: f64) -> Result<Self> {
+        if !(spacing_m.is_finite() && spacing_m > 0.0) {
+            return Err(BusdynError::invalid(
+                "resampling spacing (m)",
+                spacing_m,
+                "a positive length",
+            ));
+        }
+        let (a, _) = self.span();
+        let steps = (self.length() / spacing_m * (1.0 + 1e-12)).floor();
+        if steps < 1.0 || steps > MAX_POINTS as f64 {
+            return Err(BusdynError::invalid(
+                "resampling spacing (m)",
+                spacing_m,
+                format!(
+                    "between {} m and the profile length {} m",
+                    self.length() / MAX_POINTS as f64,
+                    self.length()
+                ),
+            ));
+        }
+        let x: Vec<f64> = (0..=steps as usize)
+            .map(|i| a + i as f64 * spacing_m)
+            .collect();
+        let on = |z: &[f64]| -> Vec<f64> {
+            let mut c = ProfileCursor::over(&self.distance_m, z);
+            x.iter().map(|&xi| c.at(xi)).collect()
+        };
+        let mut p = match &self.tracks_m {
+            Some((l, r)) => Self::two_track(x.clone(), on(l), on(r), self.source.clone())?,
+            None => Self::new(x.clone(), on(&self.elevation_m), self.source.clone())?,
+        };
+        p.features = self.features.clone();
+        p.pass_band_cycles_m = self.pass_band_cycles_m;
+        p.features
+            .push(format!("resampled to {spacing_m} m (linear interpolation)"));
+        Ok(p)
+    }
+
+    /// This profile on a uniform grid, as IRI and the PSD need it: itself when uniformly
+    /// spaced, else resampled at its mean spacing by linear interpolation, with a note saying
+    /// so (what `busdyn road info` prints).
+    pub fn on_uniform_grid(&self) -> Result<(std::borrow::Cow<'_, Self>, Option<String>)> {
+        if self.uniform_spacing().is_some() {
+            return Ok((std::borrow::Cow::Borrowed(self), None));
+        }
+        let dx = self.mean_spacing();
+        let p = self.resampled(dx)?;
+        Ok((
+            std::borrow::Cow::Owned(p),
+            Some(format!(
+                "non-uniform spacing: resampled at the mean spacing {dx} m by linear \
+                 interpolation"
+            )),
+        ))
+    }
+
+    /// One-line description for summaries and CSV comments: the source (for the shipped default
+    /// road its label, which says it is a synthetic stand-in), every feature and filter applied
+    /// since, then points and length.
     pub fn describe(&self) -> String {
-        if self == super::default_road() {
+        if self.source == super::DEFAULT_ROAD_SOURCE && self.features.is_empty() {
+            return super::DEFAULT_ROAD_LABEL.to_string();
+        }
+        format!(
+            "{} ({} points, {:.2} m)",
+            self.label(),
+            self.len(),
+            self.length()
+        )
+    }
+
+    /// [`Profile::describe`] without the points and length: what a file's title holds (ERD
+    /// `TITLE`), so that reading it back does not repeat them.
+    pub fn label(&self) -> String {
+        let mut s = if self.source == super::DEFAULT_ROAD_SOURCE {
             super::DEFAULT_ROAD_LABEL.to_string()
         } else {
-            format!(
-                "{} ({} points, {:.2} m)",
-                self.source,
-                self.distance_m.len(),
-                self.length()
-            )
+            self.source.clone()
+        };
+        for f in &self.features {
+            s.push_str(" + ");
+            s.push_str(f);
         }
+        s
+    }
+
+    /// This profile with its pass band narrowed to `band` (cycles/m) by a filter just applied.
+    pub fn with_pass_band(mut self, band: [f64; 2]) -> Self {
+        self.pass_band_cycles_m = Some(match self.pass_band_cycles_m {
+            Some([lo, hi]) => [lo.max(band[0]), hi.min(band[1])],
+            None => band,
+        });
+        self
+    }
+
+    /// This profile with `feature` appended to [`features`](Self::features).
+    pub fn with_feature(mut self, feature: impl Into<String>) -> Self {
+        self.features.push(feature.into());
+        self
     }
 
     /// A cursor for reading the profile at non-decreasing distances in O(1) amortised time.
     pub fn cursor(&self) -> ProfileCursor<'_> {
-        ProfileCursor {
-            profile: self,
-            i: 0,
-        }
+        ProfileCursor::over(&self.distance_m, &self.elevation_m)
     }
 
     /// A copy with `f` applied to the in-plane track (and to each track of a two-track profile).
@@ -129,9 +260,18 @@ impl Profile {
             elevation_m: elevation,
             tracks_m: tracks,
             source: self.source.clone(),
+            features: self.features.clone(),
+            pass_band_cycles_m: self.pass_band_cycles_m,
         }
     }
 }
+
+/// Relative deviation of a spacing from the mean that still counts as uniform (distances
+/// printed with a few decimals, e.g. 0.0254 m written as 0.025).
+pub const UNIFORM_SPACING_TOLERANCE: f64 = 1e-3;
+
+/// Most points a profile may have (10^8: 800 MB per track).
+pub const MAX_POINTS: usize = 100_000_000;
 
 fn check_axis(x: &[f64], z: &[f64], source: &str) -> Result<()> {
     if x.len() != z.len() {
@@ -148,12 +288,33 @@ fn check_axis(x: &[f64], z: &[f64], source: &str) -> Result<()> {
             "at least two points",
         ));
     }
+    if x.len() > MAX_POINTS {
+        return Err(BusdynError::invalid(
+            format!("road profile {source}"),
+            format!("{} points", x.len()),
+            format!("at most {MAX_POINTS} points"),
+        ));
+    }
     for (i, (&xi, &zi)) in x.iter().zip(z).enumerate() {
         if !xi.is_finite() || !zi.is_finite() {
             return Err(BusdynError::invalid(
                 format!("road profile {source}, point {i}"),
                 format!("distance {xi}, elevation {zi}"),
                 "finite numbers",
+            ));
+        }
+        if xi.abs() > MAX_ABS_DISTANCE_M {
+            return Err(BusdynError::invalid(
+                format!("road profile {source}, point {i}"),
+                format!("distance {xi:e} m"),
+                format!("|distance| ≤ {MAX_ABS_DISTANCE_M:e} m"),
+            ));
+        }
+        if zi.abs() > MAX_ABS_ELEVATION_M {
+            return Err(BusdynError::invalid(
+                format!("road profile {source}, point {i}"),
+                format!("elevation {zi:e} m"),
+                format!("|elevation| ≤ {MAX_ABS_ELEVATION_M:e} m"),
             ));
         }
         if i > 0 && xi <= x[i - 1] {
@@ -171,16 +332,21 @@ fn check_axis(x: &[f64], z: &[f64], source: &str) -> Result<()> {
 /// which is what sampling a moving wheel needs (a binary search per sample costs ~10× more).
 #[derive(Debug, Clone)]
 pub struct ProfileCursor<'a> {
-    profile: &'a Profile,
+    d: &'a [f64],
+    z: &'a [f64],
     i: usize,
 }
 
-impl ProfileCursor<'_> {
+impl<'a> ProfileCursor<'a> {
+    /// A cursor over any track `z` sampled at distances `d` (strictly increasing, ≥ 2 points).
+    pub(crate) fn over(d: &'a [f64], z: &'a [f64]) -> Self {
+        Self { d, z, i: 0 }
+    }
+
     /// Elevation at `x` by linear interpolation (clamped to the profile's ends). Calls with a
     /// smaller `x` than the previous one fall back to a binary search.
     pub fn at(&mut self, x: f64) -> f64 {
-        let d = &self.profile.distance_m;
-        let z = &self.profile.elevation_m;
+        let (d, z) = (self.d, self.z);
         let last = d.len() - 2;
         if x < d[self.i] {
             self.i = d.partition_point(|&v| v <= x).saturating_sub(1).min(last);

@@ -19,8 +19,9 @@ pub struct RoadSpec {
 }
 
 impl RoadSpec {
-    /// The recipe of the default road (DESIGN.md §3): ISO 8608 class A, seed 2021, 250 m at
-    /// 0.05 m, a 4 cm × 8 m cosine bump at 80 m, band-pass 0.74–44.44 m, starting at zero.
+    /// The recipe of the default road (docs/excitation.md, "The default road"): ISO 8608 class A,
+    /// seed 2021, 250 m at 0.05 m, a 4 cm × 8 m cosine bump at 80 m, band-pass 0.74–44.44 m,
+    /// starting at zero.
     pub fn default_road() -> Self {
         Self {
             iso: Iso8608::class(RoadClass::A, 250.0, 0.05, 2021),

@@ -9,7 +9,8 @@ use crate::model::{Model, NU, NX, State};
 pub type FohDiscretisation = Foh<NX, NU>;
 
 /// The exact discretisation of `ẋ = A x + B0 u + B1 u̇` for piecewise-linear u with kinks on
-/// the sample grid (reference/solvers.md §3), for any N states and M inputs.
+/// the sample grid (docs/solvers.md, "Exact discretisation (first-order hold)"), for any N
+/// states and M inputs.
 ///
 /// The rate term is removed by the change of state `x̃ = x − B1 u`, which gives
 /// `ẋ̃ = A x̃ + (B0 + A B1) u`; its first-order-hold recurrence
@@ -72,12 +73,13 @@ impl<const N: usize, const M: usize> Foh<N, M> {
     }
 
     /// Run the recurrence over inputs `u` (sampled at this step), from the physical state `x0`,
-    /// calling `out(k, &x_k)` with the physical state at each sample.
-    pub fn run_samples(
+    /// calling `out(k, &x_k)` with the physical state at each sample. Generic in `out` so a
+    /// sweep's per-sample work inlines into the recurrence.
+    pub fn run_samples<F: FnMut(usize, &SVector<f64, N>) + ?Sized>(
         &self,
         u: &[SVector<f64, M>],
         x0: &SVector<f64, N>,
-        out: &mut dyn FnMut(usize, &SVector<f64, N>),
+        out: &mut F,
     ) {
         // Column-major plain arrays: the fixed-size loops below unroll and vectorise, about
         // 1.5x faster than nalgebra's generic matrix-vector product for this 12 x 12 case.
@@ -121,11 +123,11 @@ impl Foh<NX, NU> {
     }
 
     /// Run over `input` (whose step must equal this discretisation's).
-    pub fn run(
+    pub fn run<F: FnMut(usize, &State) + ?Sized>(
         &self,
         input: &SampledInput,
         x0: &State,
-        out: &mut dyn FnMut(usize, &State),
+        out: &mut F,
     ) -> Result<SolverStats> {
         let rel = (input.step_s - self.step_s).abs() / self.step_s;
         if rel > 1e-12 {
@@ -141,6 +143,7 @@ impl Foh<NX, NU> {
             rhs_evaluations: 0,
             accepted_steps: steps,
             rejected_steps: 0,
+            located_events: 0,
         })
     }
 }

@@ -1,4 +1,4 @@
-//! Time integrators (DESIGN.md §4) behind one small trait. All integrate
+//! Time integrators (see docs/solvers.md) behind one small trait. All integrate
 //! `ẋ = A x + B0 u + B1 u̇` with the piecewise-linear input of [`SampledInput`], on nalgebra
 //! static matrices, with no allocation in the step loop; each hands every output sample to a
 //! callback so a sweep never stores time histories.
@@ -15,7 +15,53 @@ pub use rk4::Rk4;
 
 use crate::error::{BusdynError, Result};
 use crate::excitation::SampledInput;
-use crate::model::{Model, State};
+use crate::model::{Input, Model, State};
+use crate::nonlinear::NonlinearModel;
+
+/// A right-hand side `ẋ = f(x, u, u̇)` that rk4 and dopri5 integrate: the linear [`Model`] or
+/// the [`NonlinearModel`].
+pub trait Dynamics {
+    /// ẋ at state `x` with road input `u` (m) and its rate `u_dot` (m/s).
+    fn rhs(&self, x: &State, u: &Input, u_dot: &Input) -> State;
+
+    /// A label of the smooth piece of the right-hand side that holds at (x, u, u̇): it changes
+    /// exactly where the right-hand side has a kink or a jump (contact, stops, damper kinks).
+    /// The linear model has one piece.
+    #[inline]
+    fn regime(&self, _x: &State, _u: &Input, _u_dot: &Input) -> u64 {
+        0
+    }
+
+    /// [`Dynamics::rhs`] and [`Dynamics::regime`] together (one pass over the links).
+    #[inline]
+    fn rhs_regime(&self, x: &State, u: &Input, u_dot: &Input) -> (State, u64) {
+        (self.rhs(x, u, u_dot), self.regime(x, u, u_dot))
+    }
+}
+
+impl Dynamics for Model {
+    #[inline]
+    fn rhs(&self, x: &State, u: &Input, u_dot: &Input) -> State {
+        Model::rhs(self, x, u, u_dot)
+    }
+}
+
+impl Dynamics for NonlinearModel {
+    #[inline]
+    fn rhs(&self, x: &State, u: &Input, u_dot: &Input) -> State {
+        NonlinearModel::rhs(self, x, u, u_dot)
+    }
+
+    #[inline]
+    fn regime(&self, x: &State, u: &Input, u_dot: &Input) -> u64 {
+        NonlinearModel::regime(self, x, u, u_dot)
+    }
+
+    #[inline]
+    fn rhs_regime(&self, x: &State, u: &Input, u_dot: &Input) -> (State, u64) {
+        NonlinearModel::rhs_regime(self, x, u, u_dot)
+    }
+}
 
 /// Work counters of one integration.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
@@ -26,6 +72,8 @@ pub struct SolverStats {
     pub accepted_steps: u64,
     /// Rejected steps (adaptive methods only).
     pub rejected_steps: u64,
+    /// Regime switches (contact, stops, kinks) located by dopri5 on a nonlinear model.
+    pub located_events: u64,
 }
 
 /// An integrator of the linear bus model.
@@ -49,14 +97,16 @@ pub enum SolverKind {
     Rk4,
     /// Dormand–Prince 5(4), adaptive, stepping to the input's kinks.
     Dopri5,
-    /// Exact discretisation for piecewise-linear input (first-order hold); the default.
-    #[default]
+    /// Exact discretisation for piecewise-linear input (first-order hold); linear model only.
     Exact,
+    /// The default: exact for the linear model, dopri5 for a nonlinear one.
+    #[default]
+    Auto,
 }
 
 impl SolverKind {
     /// Names accepted on the command line and in Python.
-    pub const NAMES: [&'static str; 3] = ["rk4", "dopri5", "exact"];
+    pub const NAMES: [&'static str; 4] = ["auto", "rk4", "dopri5", "exact"];
 
     /// The lowercase name.
     pub fn name(self) -> &'static str {
@@ -64,6 +114,17 @@ impl SolverKind {
             Self::Rk4 => "rk4",
             Self::Dopri5 => "dopri5",
             Self::Exact => "exact",
+            Self::Auto => "auto",
+        }
+    }
+
+    /// The method actually used: `Auto` becomes exact for a linear model and dopri5 for a
+    /// nonlinear one; the others stay.
+    pub fn resolve(self, nonlinear: bool) -> Self {
+        match (self, nonlinear) {
+            (Self::Auto, false) => Self::Exact,
+            (Self::Auto, true) => Self::Dopri5,
+            (k, _) => k,
         }
     }
 }
@@ -75,10 +136,12 @@ impl FromStr for SolverKind {
             "rk4" => Ok(Self::Rk4),
             "dopri5" | "ode45" => Ok(Self::Dopri5),
             "exact" | "foh" => Ok(Self::Exact),
+            "auto" => Ok(Self::Auto),
             _ => Err(BusdynError::invalid(
                 "solver",
                 s,
-                "one of rk4, dopri5, exact",
+                "one of auto (exact for the linear model, dopri5 for a nonlinear one), rk4, \
+                 dopri5, exact",
             )),
         }
     }
@@ -106,10 +169,10 @@ pub struct SolverConfig {
 impl Default for SolverConfig {
     fn default() -> Self {
         Self {
-            kind: SolverKind::Exact,
-            rk4_substeps: 1,
-            rtol: 1e-8,
-            atol: 1e-10,
+            kind: SolverKind::Auto,
+            rk4_substeps: crate::defaults::RK4_SUBSTEPS,
+            rtol: crate::defaults::RTOL,
+            atol: crate::defaults::ATOL,
         }
     }
 }
@@ -147,7 +210,7 @@ impl SolverConfig {
         Ok(())
     }
 
-    /// Run the configured integrator.
+    /// Run the configured integrator on the linear model (`auto` is exact).
     pub fn integrate(
         &self,
         model: &Model,
@@ -155,15 +218,8 @@ impl SolverConfig {
         x0: &State,
         out: &mut dyn FnMut(usize, &State),
     ) -> Result<SolverStats> {
-        self.validate()?;
-        if input.len() < 2 {
-            return Err(BusdynError::invalid(
-                "number of time samples",
-                input.len(),
-                "at least 2",
-            ));
-        }
-        match self.kind {
+        self.check_run(input)?;
+        match self.kind.resolve(false) {
             SolverKind::Rk4 => Rk4 {
                 substeps: self.rk4_substeps,
             }
@@ -173,7 +229,57 @@ impl SolverConfig {
                 atol: self.atol,
             }
             .integrate(model, input, x0, out),
-            SolverKind::Exact => Exact.integrate(model, input, x0, out),
+            SolverKind::Exact | SolverKind::Auto => Exact.integrate(model, input, x0, out),
         }
+    }
+
+    /// Run the configured integrator on a nonlinear model (`auto` is dopri5). The exact solver
+    /// refuses a model with nonlinear features and names them; with neutral settings the model
+    /// is the linear one and the exact solver runs it.
+    pub fn integrate_nonlinear(
+        &self,
+        model: &NonlinearModel,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats> {
+        self.check_run(input)?;
+        let nonlinear = !model.nonlinear.is_linear();
+        match self.kind.resolve(nonlinear) {
+            SolverKind::Rk4 => Rk4 {
+                substeps: self.rk4_substeps,
+            }
+            .run(model, input, x0, out),
+            SolverKind::Dopri5 => Dopri5 {
+                rtol: self.rtol,
+                atol: self.atol,
+            }
+            .run(model, input, x0, out),
+            SolverKind::Exact | SolverKind::Auto if nonlinear => Err(BusdynError::invalid(
+                "solver",
+                "exact",
+                format!(
+                    "rk4, dopri5 or auto for a nonlinear model (nonlinear features: {}); the \
+                     exact solver takes the linear model only",
+                    model.nonlinear.features().join(", ")
+                ),
+            )),
+            SolverKind::Exact | SolverKind::Auto => {
+                Exact.integrate(&model.linear_model()?, input, x0, out)
+            }
+        }
+    }
+
+    /// Check the settings and that the input has two samples at least.
+    pub(crate) fn check_run(&self, input: &SampledInput) -> Result<()> {
+        self.validate()?;
+        if input.len() < 2 {
+            return Err(BusdynError::invalid(
+                "number of time samples",
+                input.len(),
+                "at least 2",
+            ));
+        }
+        Ok(())
     }
 }

@@ -1,4 +1,4 @@
-use super::{Integrator, SolverStats};
+use super::{Dynamics, Integrator, SolverStats};
 use crate::error::Result;
 use crate::excitation::SampledInput;
 use crate::model::{Model, State};
@@ -16,6 +16,19 @@ impl Integrator for Rk4 {
     fn integrate(
         &self,
         model: &Model,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats> {
+        self.run(model, input, x0, out)
+    }
+}
+
+impl Rk4 {
+    /// Integrate any [`Dynamics`] (linear or nonlinear) over `input`, as [`Integrator::integrate`].
+    pub fn run<D: Dynamics + ?Sized>(
+        &self,
+        model: &D,
         input: &SampledInput,
         x0: &State,
         out: &mut dyn FnMut(usize, &State),
@@ -46,6 +59,7 @@ impl Integrator for Rk4 {
             rhs_evaluations: 4 * steps,
             accepted_steps: steps,
             rejected_steps: 0,
+            located_events: 0,
         })
     }
 }

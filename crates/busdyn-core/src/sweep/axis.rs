@@ -4,10 +4,11 @@
 use serde::Serialize;
 
 use crate::error::{BusdynError, Result};
+use crate::nonlinear::{NONLINEAR_GROUPS, Nonlinear, nonlinear_param_names};
 use crate::params::{BusParams, param_info, param_names};
 use crate::road::RoadClass;
 
-/// Parameter groups the paper varies together (DESIGN.md §6).
+/// Parameter groups the paper varies together (docs/sweeps.md, "Axes").
 pub const GROUPS: &[(&str, &[&str])] = &[
     ("stiffness", &["c_fa", "c_ra"]),
     ("damping", &["b_fa", "b_ra"]),
@@ -21,6 +22,8 @@ pub const GROUPS: &[(&str, &[&str])] = &[
 pub enum Target {
     /// One or several vehicle parameters changed together.
     Params(Vec<&'static str>),
+    /// One or several nonlinear settings changed together (`front_rebound_ratio`, …).
+    Nonlinear(Vec<&'static str>),
     /// Forward speed, km/h.
     Speed,
     /// Seed of the synthetic road.
@@ -40,6 +43,15 @@ pub enum ValueMode {
     Absolute,
 }
 
+/// The values of an axis: numbers, or ISO 8608 classes for a class axis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum AxisValues {
+    /// Numbers (per cent, factors or SI values for parameters; km/h; seeds).
+    Numbers(Vec<f64>),
+    /// Road classes.
+    Classes(Vec<RoadClass>),
+}
+
 /// One axis of a sweep grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Axis {
@@ -49,27 +61,69 @@ pub struct Axis {
     pub target: Target,
     /// How numeric values are read (parameter axes; `Absolute` for speed and seed).
     pub mode: ValueMode,
-    /// The numeric values (empty for a class axis).
-    pub values: Vec<f64>,
-    /// The classes of a class axis.
-    pub classes: Vec<RoadClass>,
+    /// The values, in grid order.
+    pub values: AxisValues,
 }
 
 /// Every name an axis may have.
 pub fn axis_names() -> Vec<String> {
     let mut v: Vec<String> = GROUPS.iter().map(|(g, _)| g.to_string()).collect();
     v.extend(param_names().into_iter().map(String::from));
+    v.extend(NONLINEAR_GROUPS.iter().map(|(g, _)| g.to_string()));
+    v.extend(nonlinear_param_names().into_iter().map(String::from));
     v.extend(["speed_kmh", "seed", "class"].map(String::from));
     v
+}
+
+/// What `NAME` names as an axis.
+fn target_of(name: &str) -> Result<Target> {
+    if let Some((_, members)) = GROUPS.iter().find(|(g, _)| *g == name) {
+        return Ok(Target::Params(members.to_vec()));
+    }
+    if let Some(info) = param_info(name) {
+        return Ok(Target::Params(vec![info.name]));
+    }
+    if let Some((_, members)) = NONLINEAR_GROUPS.iter().find(|(g, _)| *g == name) {
+        return Ok(Target::Nonlinear(members.to_vec()));
+    }
+    if let Some(n) = nonlinear_param_names().into_iter().find(|n| *n == name) {
+        return Ok(Target::Nonlinear(vec![n]));
+    }
+    match name {
+        "speed_kmh" | "speed" => Ok(Target::Speed),
+        "seed" => Ok(Target::Seed),
+        "class" => Ok(Target::Class),
+        _ => Err(BusdynError::invalid(
+            "sweep axis name",
+            name,
+            format!("one of {}", axis_names().join(", ")),
+        )),
+    }
+}
+
+/// The forms VALUES may take for an axis of `target`, for error messages.
+fn forms(target: &Target) -> &'static str {
+    match target {
+        Target::Params(_) => {
+            "per cent changes (-50,0,50 or -50:50:5), `scale:` factors (scale:0.5,1,1.5) or \
+             `abs:` SI values (abs:300000,400000)"
+        }
+        Target::Nonlinear(_) => {
+            "values of the nonlinear setting (ratios, m, m/s; e.g. 1:4:7), or `pct:`/`scale:` \
+             changes of the vehicle's setting"
+        }
+        Target::Speed => "speeds in km/h (60,80,100 or 40:120:5)",
+        Target::Seed => "whole-number seeds (1,2,3 or 1:10:10)",
+        Target::Class => "ISO 8608 class letters (A,B,C)",
+    }
 }
 
 impl Axis {
     /// Number of values.
     pub fn len(&self) -> usize {
-        if self.target == Target::Class {
-            self.classes.len()
-        } else {
-            self.values.len()
+        match &self.values {
+            AxisValues::Numbers(v) => v.len(),
+            AxisValues::Classes(c) => c.len(),
         }
     }
 
@@ -78,13 +132,73 @@ impl Axis {
         self.len() == 0
     }
 
+    /// The numbers of a numeric axis (`None` for a class axis).
+    pub fn numbers(&self) -> Option<&[f64]> {
+        match &self.values {
+            AxisValues::Numbers(v) => Some(v),
+            AxisValues::Classes(_) => None,
+        }
+    }
+
+    /// Value `i` as text (`-25`, `B`), for labels and messages.
+    pub fn value_label(&self, i: usize) -> String {
+        match &self.values {
+            AxisValues::Numbers(v) => format!("{}", v[i]),
+            AxisValues::Classes(c) => c[i].to_string(),
+        }
+    }
+
+    /// A numeric axis called `name` (a parameter, a group, `speed_kmh` or `seed`) over `values`,
+    /// read as `mode` (speed and seed take [`ValueMode::Absolute`] only).
+    pub fn numeric(name: &str, mode: ValueMode, values: Vec<f64>) -> Result<Self> {
+        let target = target_of(name.trim())?;
+        let ok_mode = match target {
+            Target::Params(_) | Target::Nonlinear(_) => true,
+            Target::Speed | Target::Seed => mode == ValueMode::Absolute,
+            Target::Class => false,
+        };
+        if !ok_mode {
+            return Err(BusdynError::invalid(
+                format!("sweep axis {name}"),
+                format!("{mode:?} numbers"),
+                forms(&target),
+            ));
+        }
+        let axis = Self {
+            name: name.trim().to_string(),
+            target,
+            mode,
+            values: AxisValues::Numbers(values),
+        };
+        axis.check_values()?;
+        Ok(axis)
+    }
+
+    /// A numeric axis with the usual reading of its numbers: per cent for parameters and groups,
+    /// values for nonlinear settings, km/h for speed, whole numbers for seeds.
+    pub fn numbers_default(name: &str, values: Vec<f64>) -> Result<Self> {
+        let mode = match target_of(name.trim())? {
+            Target::Params(_) => ValueMode::Percent,
+            _ => ValueMode::Absolute,
+        };
+        Self::numeric(name, mode, values)
+    }
+
+    /// A road-class axis.
+    pub fn classes(values: Vec<RoadClass>) -> Result<Self> {
+        let axis = Self {
+            name: "class".into(),
+            target: Target::Class,
+            mode: ValueMode::Absolute,
+            values: AxisValues::Classes(values),
+        };
+        axis.check_values()?;
+        Ok(axis)
+    }
+
     /// A parameter-group axis in per cent (what the paper's study uses).
     pub fn percent(name: &str, values: &[f64]) -> Result<Self> {
-        let mut a = Self::parse(&format!("{name}=0"))?;
-        a.values = values.to_vec();
-        a.mode = ValueMode::Percent;
-        a.check_values()?;
-        Ok(a)
+        Self::numeric(name, ValueMode::Percent, values.to_vec())
     }
 
     /// Parse `NAME=VALUES`. VALUES is a comma list (`-50,-25,0,25,50`) or an inclusive range
@@ -100,41 +214,37 @@ impl Axis {
             )
         })?;
         let name = name.trim();
-        let target = if let Some((_, members)) = GROUPS.iter().find(|(g, _)| *g == name) {
-            Target::Params(members.to_vec())
-        } else if let Some(info) = param_info(name) {
-            Target::Params(vec![info.name])
-        } else {
-            match name {
-                "speed_kmh" | "speed" => Target::Speed,
-                "seed" => Target::Seed,
-                "class" => Target::Class,
-                _ => {
-                    return Err(BusdynError::invalid(
-                        "sweep axis name",
-                        name,
-                        format!("one of {}", axis_names().join(", ")),
-                    ));
-                }
-            }
-        };
-        let rest = rest.trim();
-        let mut axis = Self {
-            name: name.to_string(),
-            target: target.clone(),
-            mode: ValueMode::Absolute,
-            values: vec![],
-            classes: vec![],
-        };
+        Self::parse_values(name, rest)
+    }
+
+    /// The axis `name` over VALUES written as in [`Axis::parse`].
+    pub fn parse_values(name: &str, values: &str) -> Result<Self> {
+        let target = target_of(name)?;
+        let rest = values.trim();
         match target {
             Target::Class => {
-                axis.classes = rest
+                let classes = rest
                     .split(',')
                     .filter(|s| !s.trim().is_empty())
-                    .map(str::parse)
+                    .map(|s| {
+                        s.parse::<RoadClass>().map_err(|_| {
+                            BusdynError::invalid(
+                                format!("sweep axis {name} values"),
+                                short(rest),
+                                forms(&target),
+                            )
+                        })
+                    })
                     .collect::<Result<_>>()?;
+                Self::classes(classes)
             }
-            Target::Params(_) => {
+            Target::Params(_) | Target::Nonlinear(_) => {
+                // Nonlinear settings are ratios and travels: plain values are absolute.
+                let plain = if matches!(target, Target::Params(_)) {
+                    ValueMode::Percent
+                } else {
+                    ValueMode::Absolute
+                };
                 let (mode, body) = if let Some(b) = rest.strip_prefix("pct:") {
                     (ValueMode::Percent, b)
                 } else if let Some(b) = rest.strip_prefix("scale:") {
@@ -142,15 +252,16 @@ impl Axis {
                 } else if let Some(b) = rest.strip_prefix("abs:") {
                     (ValueMode::Absolute, b)
                 } else {
-                    (ValueMode::Percent, rest)
+                    (plain, rest)
                 };
-                axis.mode = mode;
-                axis.values = parse_numbers(name, body)?;
+                Self::numeric(name, mode, parse_numbers(name, body, &target)?)
             }
-            Target::Speed | Target::Seed => axis.values = parse_numbers(name, rest)?,
+            Target::Speed | Target::Seed => Self::numeric(
+                name,
+                ValueMode::Absolute,
+                parse_numbers(name, rest, &target)?,
+            ),
         }
-        axis.check_values()?;
-        Ok(axis)
     }
 
     fn check_values(&self) -> Result<()> {
@@ -161,13 +272,18 @@ impl Axis {
                 "at least one value",
             ));
         }
-        for &v in &self.values {
+        let Some(numbers) = self.numbers() else {
+            return Ok(());
+        };
+        for &v in numbers {
             let ok = match (&self.target, self.mode) {
                 (Target::Speed, _) => v > 0.0 && v <= 400.0,
-                (Target::Seed, _) => v >= 0.0 && v.fract() == 0.0 && v < 2f64.powi(53),
-                (Target::Params(_), ValueMode::Percent) => v > -100.0,
-                (Target::Params(_), ValueMode::Scale) => v > 0.0,
-                (Target::Params(_), ValueMode::Absolute) => true,
+                (Target::Seed, _) => {
+                    v >= 0.0 && v.fract() == 0.0 && v <= crate::defaults::MAX_SEED as f64
+                }
+                (Target::Params(_) | Target::Nonlinear(_), ValueMode::Percent) => v > -100.0,
+                (Target::Params(_) | Target::Nonlinear(_), ValueMode::Scale) => v > 0.0,
+                (Target::Params(_) | Target::Nonlinear(_), ValueMode::Absolute) => true,
                 (Target::Class, _) => true,
             };
             if !ok || !v.is_finite() {
@@ -183,7 +299,11 @@ impl Axis {
                 return Err(BusdynError::invalid(
                     format!("sweep axis {} value", self.name),
                     v,
-                    allowed,
+                    format!(
+                        "{allowed}; VALUES for {} are {}",
+                        self.name,
+                        forms(&self.target)
+                    ),
                 ));
             }
         }
@@ -193,8 +313,8 @@ impl Axis {
     /// Apply value `i` of this axis to `params` (parameter axes only); `base` holds the values
     /// per cent and scale changes refer to.
     pub fn apply_params(&self, i: usize, base: &BusParams, params: &mut BusParams) -> Result<()> {
-        if let Target::Params(names) = &self.target {
-            let v = self.values[i];
+        if let (Target::Params(names), AxisValues::Numbers(values)) = (&self.target, &self.values) {
+            let v = values[i];
             for n in names {
                 let b = base.get(n).expect("known parameter");
                 let new = match self.mode {
@@ -203,6 +323,34 @@ impl Axis {
                     ValueMode::Absolute => v,
                 };
                 params.set(n, new)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Apply value `i` of this axis to the nonlinear settings `nl` (nonlinear axes only);
+    /// `base` holds the values per cent and scale changes refer to.
+    pub fn apply_nonlinear(&self, i: usize, base: &Nonlinear, nl: &mut Nonlinear) -> Result<()> {
+        if let (Target::Nonlinear(names), AxisValues::Numbers(values)) =
+            (&self.target, &self.values)
+        {
+            let v = values[i];
+            for n in names {
+                let new = match (self.mode, base.get(n)) {
+                    (ValueMode::Absolute, _) => v,
+                    (ValueMode::Percent, Some(b)) => b * (1.0 + v / 100.0),
+                    (ValueMode::Scale, Some(b)) => b * v,
+                    (_, None) => {
+                        return Err(BusdynError::invalid(
+                            format!("sweep axis {}", self.name),
+                            format!(
+                                "a relative change of {n}, which the base vehicle leaves unset"
+                            ),
+                            "absolute values (abs:) or a base value for it in the [nonlinear] table",
+                        ));
+                    }
+                };
+                nl.set(n, new)?;
             }
         }
         Ok(())
@@ -221,6 +369,10 @@ impl Axis {
                     .map_or(String::new(), |p| p.unit_tag());
                 format!("{}_{unit}", self.name)
             }
+            (Target::Nonlinear(_), ValueMode::Percent) => format!("{}_pct", self.name),
+            (Target::Nonlinear(_), ValueMode::Scale) => format!("{}_scale", self.name),
+            // Nonlinear names carry their unit already (`bump_stop_gap_m`) or are ratios.
+            (Target::Nonlinear(_), ValueMode::Absolute) => self.name.clone(),
             (Target::Speed, _) => "speed_kmh".into(),
             (Target::Seed, _) => "seed".into(),
             (Target::Class, _) => "class".into(),
@@ -228,12 +380,15 @@ impl Axis {
     }
 }
 
-fn parse_numbers(name: &str, body: &str) -> Result<Vec<f64>> {
+fn parse_numbers(name: &str, body: &str, target: &Target) -> Result<Vec<f64>> {
     let bad = |what: &str| {
         BusdynError::invalid(
             format!("sweep axis {name} values"),
-            body,
-            format!("{what}; a comma list like -50,0,50 or a range START:STOP:COUNT like -50:50:5"),
+            short(body),
+            format!(
+                "{what}; a comma list or a range START:STOP:COUNT of {}",
+                forms(target)
+            ),
         )
     };
     let body = body.trim();
@@ -267,7 +422,16 @@ fn parse_numbers(name: &str, body: &str) -> Result<Vec<f64>> {
         .map(|s| {
             s.trim()
                 .parse::<f64>()
-                .map_err(|_| bad(&format!("`{}` is not a number", s.trim())))
+                .map_err(|_| bad(&format!("`{}` is not a number", short(s.trim()))))
         })
         .collect()
+}
+
+/// `s` cut to its first 40 characters for messages (a value may be megabytes long).
+fn short(s: &str) -> String {
+    if s.chars().count() > 40 {
+        format!("{}...", s.chars().take(40).collect::<String>())
+    } else {
+        s.to_string()
+    }
 }

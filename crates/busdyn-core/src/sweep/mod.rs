@@ -1,29 +1,61 @@
-//! Parameter sweeps (DESIGN.md §6): a grid over named parameters (scale factors, per cent
+//! Parameter sweeps (see docs/sweeps.md): a grid over named parameters (scale factors, per cent
 //! changes or absolute values, alone or in the paper's groups), speed, road seed and class, run
 //! in parallel with rayon on a pool of exactly N threads. Each case yields one row of metrics;
 //! time histories live only while their case runs, so memory stays flat as the grid grows, and
 //! the rows come back in grid order whatever the thread count.
 
 mod axis;
+mod metric_table;
+mod paper_grid;
+mod replicates;
 mod road_source;
+mod spectral;
+mod streaming;
+
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
 use serde::Serialize;
 
 pub use crate::road::RoadSpec;
-pub use axis::{Axis, GROUPS, Target, ValueMode, axis_names};
+pub use axis::{Axis, AxisValues, GROUPS, Target, ValueMode, axis_names};
+pub use metric_table::{METRICS, SweptMetric, heat_maps, metric};
+pub use paper_grid::{PaperGrid, PaperSlice};
+pub use replicates::{
+    MAX_REPLICATES, MetricSummary, ReplicatePoint, ReplicateResult, replicate_seed,
+    run_replicate_points, run_replicates, student_t_975,
+};
 pub use road_source::RoadSource;
+pub use spectral::{
+    SPECTRAL_METRICS, SpectralCase, SpectralMetric, SpectralSweepResult, SweepMethod,
+    run_spectral_sweep, run_spectral_sweep_on, spectral_road,
+};
 
-use crate::assessment::RunMetrics;
+use crate::assessment::{RunExtras, RunMetrics};
+use crate::energy::EnergyMeter;
 use crate::error::{BusdynError, Result};
 use crate::excitation::SampledInput;
 use crate::model::{Model, dof};
+use crate::nonlinear::{EventCounter, Nonlinear, NonlinearEvents, NonlinearModel, link};
 use crate::params::BusParams;
 use crate::road::{Profile, RoadClass};
 use crate::run::RunConfig;
 
-/// Most worker threads a sweep starts (each has its own stack; more than the cores only waits).
-pub const MAX_THREADS: usize = 1024;
+pub use crate::defaults::MAX_THREADS;
+
+/// The number of worker threads for a request: all cores when `None`, else 1 to
+/// [`MAX_THREADS`]. Takes a wide integer so callers need not narrow a user's number first.
+pub fn resolve_threads(requested: Option<i128>) -> Result<usize> {
+    match requested {
+        None => Ok(crate::defaults::threads().min(MAX_THREADS)),
+        Some(n) if (1..=MAX_THREADS as i128).contains(&n) => Ok(n as usize),
+        Some(n) => Err(BusdynError::invalid(
+            "threads",
+            n,
+            format!("a whole number from 1 to {MAX_THREADS}"),
+        )),
+    }
+}
 
 /// What to sweep: a base vehicle, road and run, and the axes of the grid (first axis slowest).
 #[derive(Debug, Clone)]
@@ -41,11 +73,14 @@ pub struct SweepSpec {
 /// The paper's study (Tables 4, 6, 7 and Figs. 9, 12, 13): stiffness (c_fa, c_ra together) and
 /// damping (b_fa, b_ra together) at `steps` values from −50 % to +50 % (5 steps: the paper's).
 pub fn paper_axes(steps: usize) -> Result<Vec<Axis>> {
-    if steps < 2 {
+    if !(2..=MAX_PAPER_STEPS).contains(&steps) {
         return Err(BusdynError::invalid(
-            "--steps",
+            "steps",
             steps,
-            "at least 2 (5 gives the paper's -50, -25, 0, +25, +50 %)",
+            format!(
+                "2 to {MAX_PAPER_STEPS} per axis (5 gives the paper's -50, -25, 0, +25, +50 %); \
+                 for finer studies of one axis use an axis of its own"
+            ),
         ));
     }
     let v: Vec<f64> = (0..steps)
@@ -57,6 +92,13 @@ pub fn paper_axes(steps: usize) -> Result<Vec<Axis>> {
     ])
 }
 
+/// Memory one case of a sweep holds until the sweep returns, bytes (its parameters, metrics
+/// and grid position, with room for the allocator).
+const BYTES_PER_CASE: f64 = (2 * std::mem::size_of::<CaseResult>() + 64) as f64;
+
+/// Most points per axis of the paper's study (1000 × 1000 = 10^6 cases).
+pub const MAX_PAPER_STEPS: usize = 1000;
+
 /// One case of a sweep: where it sits in the grid, what it ran and what it gave.
 #[derive(Debug, Clone, Serialize)]
 pub struct CaseResult {
@@ -66,6 +108,8 @@ pub struct CaseResult {
     pub coords: Vec<usize>,
     /// The parameters of this case.
     pub params: BusParams,
+    /// The nonlinear settings of this case (`None`: the linear model).
+    pub nonlinear: Option<Nonlinear>,
     /// Speed of this case, km/h.
     pub speed_kmh: f64,
     /// Road seed of this case, if the road is synthetic.
@@ -102,15 +146,14 @@ impl SweepResult {
             |f: &dyn Fn(&CaseResult) -> f64| ColumnData::Number(self.cases.iter().map(f).collect());
         let mut cols = vec![("case".to_string(), num(&|c| c.index as f64))];
         for (j, a) in self.axes.iter().enumerate() {
-            let col = if a.target == Target::Class {
-                ColumnData::Text(
+            let col = match &a.values {
+                AxisValues::Classes(classes) => ColumnData::Text(
                     self.cases
                         .iter()
-                        .map(|c| a.classes[c.coords[j]].to_string())
+                        .map(|c| classes[c.coords[j]].to_string())
                         .collect(),
-                )
-            } else {
-                num(&|c| a.values[c.coords[j]])
+                ),
+                AxisValues::Numbers(v) => num(&|c| v[c.coords[j]]),
             };
             cols.push((a.column_name(), col));
         }
@@ -132,159 +175,215 @@ impl SweepResult {
             }
             cols.push((name, num(&|c| c.params.get(n).expect("known"))));
         }
-        let m = |f: fn(&RunMetrics) -> f64| {
-            ColumnData::Number(self.cases.iter().map(|c| f(&c.metrics)).collect())
-        };
-        cols.extend([
-            ("aw_m_s2".to_string(), m(|r| r.comfort.aw)),
-            ("aw_freq_m_s2".to_string(), m(|r| r.comfort.aw_freq)),
-            (
-                "comfort".to_string(),
-                ColumnData::Text(
+        for (k, metric) in METRICS.iter().enumerate() {
+            cols.push((
+                metric.column.to_string(),
+                ColumnData::Number(
                     self.cases
                         .iter()
-                        .map(|c| c.metrics.comfort.comfort_label.to_string())
+                        .map(|c| (metric.get)(&c.metrics))
                         .collect(),
                 ),
-            ),
-            ("vdv_m_s175".to_string(), m(|r| r.comfort.vdv)),
-            ("mtvv_m_s2".to_string(), m(|r| r.comfort.mtvv)),
-            (
-                "crest_factor_aw".to_string(),
-                m(|r| r.comfort.crest_factor.unwrap_or(f64::NAN)),
-            ),
-            ("dlc_front".to_string(), m(|r| r.front_axle_load.dlc)),
-            ("dlc_rear".to_string(), m(|r| r.rear_axle_load.dlc)),
-            (
-                "cf_front".to_string(),
-                m(|r| r.front_axle_load.crest_factor),
-            ),
-            ("cf_rear".to_string(), m(|r| r.rear_axle_load.crest_factor)),
-            (
-                "eisenmann_front".to_string(),
-                m(|r| r.front_axle_load.eisenmann),
-            ),
-            (
-                "eisenmann_rear".to_string(),
-                m(|r| r.rear_axle_load.eisenmann),
-            ),
-            (
-                "damage4_front".to_string(),
-                m(|r| r.front_axle_load.power_mean_factor),
-            ),
-            (
-                "damage4_rear".to_string(),
-                m(|r| r.rear_axle_load.power_mean_factor),
-            ),
-            (
-                "spatial_damage95".to_string(),
-                m(|r| r.spatial_damage_95.unwrap_or(f64::NAN)),
-            ),
-            (
-                "zero_load_fraction_front".to_string(),
-                m(|r| r.front_axle_load.zero_load_fraction),
-            ),
-            (
-                "zero_load_fraction_rear".to_string(),
-                m(|r| r.rear_axle_load.zero_load_fraction),
-            ),
-            (
-                "seat_contact_min_n".to_string(),
-                m(|r| r.seat_contact_min_n),
-            ),
-            (
-                "driver_acc_rms_m_s2".to_string(),
-                m(|r| r.driver_acceleration.rms),
-            ),
-        ]);
+            ));
+            if k == 1 {
+                // The comfort label stands beside the a_w it names.
+                cols.push((
+                    "comfort".to_string(),
+                    ColumnData::Text(
+                        self.cases
+                            .iter()
+                            .map(|c| {
+                                c.metrics
+                                    .comfort
+                                    .as_ref()
+                                    .map_or("n/a".to_string(), |m| m.comfort_label.to_string())
+                            })
+                            .collect(),
+                    ),
+                ));
+            }
+        }
+        // Event columns only when a case ran the nonlinear model: linear tables stay as they were.
+        if self.cases.iter().any(|c| c.metrics.events.is_some()) {
+            for (name, get) in EVENT_COLUMNS {
+                cols.push((
+                    name.to_string(),
+                    num(&|c| c.metrics.events.as_ref().map_or(0.0, get)),
+                ));
+            }
+        }
         cols
     }
 
-    /// The case at grid coordinates `coords`, if any.
+    /// The case at grid coordinates `coords`, if this result holds it.
     pub fn at(&self, coords: &[usize]) -> Option<&CaseResult> {
         let dims: Vec<usize> = self.axes.iter().map(Axis::len).collect();
         if coords.len() != dims.len() || coords.iter().zip(&dims).any(|(c, d)| c >= d) {
             return None;
         }
         let idx = coords.iter().zip(&dims).fold(0, |acc, (c, d)| acc * d + c);
-        self.cases.get(idx)
+        // A chunk of a sweep (run_sweep_cases) starts at its first case's index.
+        self.cases.get(idx.checked_sub(self.cases.first()?.index)?)
     }
 }
+
+/// How an event column reads its value from a case's events.
+pub type EventReader = fn(&NonlinearEvents) -> f64;
+
+/// The event columns of a sweep with nonlinear cases, and how to read them (counts as numbers;
+/// a linear case among them has none: 0).
+pub const EVENT_COLUMNS: &[(&str, EventReader)] = &[
+    ("airborne_fraction_front", |e| e.tyre_airborne_fraction[0]),
+    ("airborne_fraction_rear", |e| e.tyre_airborne_fraction[1]),
+    ("lift_offs_front", |e| e.tyre_lift_offs[0] as f64),
+    ("lift_offs_rear", |e| e.tyre_lift_offs[1] as f64),
+    ("seat_separated_fraction", |e| e.seat_separated_fraction),
+    ("seat_separations", |e| e.seat_separations as f64),
+    ("bump_stop_impacts_front", |e| e.bump_stop_impacts[0] as f64),
+    ("bump_stop_impacts_rear", |e| e.bump_stop_impacts[1] as f64),
+    ("bump_stop_impacts_seat", |e| e.bump_stop_impacts[2] as f64),
+    ("rebound_stop_impacts_front", |e| {
+        e.rebound_stop_impacts[0] as f64
+    }),
+    ("rebound_stop_impacts_rear", |e| {
+        e.rebound_stop_impacts[1] as f64
+    }),
+    ("rebound_stop_impacts_seat", |e| {
+        e.rebound_stop_impacts[2] as f64
+    }),
+];
+
+/// The event columns a printed sweep table shows (the CSV has all of [`EVENT_COLUMNS`]).
+pub const EVENT_COLUMNS_SHOWN: &[&str] = &[
+    "airborne_fraction_front",
+    "airborne_fraction_rear",
+    "seat_separated_fraction",
+    "bump_stop_impacts_front",
+    "bump_stop_impacts_rear",
+];
 
 /// One prepared case: its grid position and what it runs.
 struct Case {
     coords: Vec<usize>,
     params: BusParams,
+    /// The nonlinear model of this case, `None` when its settings are neutral (linear model).
+    nonlinear: Option<NonlinearModel>,
     run: RunConfig,
     road: usize,
     seed: Option<u64>,
     class: Option<RoadClass>,
 }
 
+/// What a caller can do to a running sweep: be told of each finished case, and stop it.
+#[derive(Default, Clone, Copy)]
+pub struct SweepControl<'a> {
+    /// Called after each case (from worker threads).
+    pub progress: Option<&'a (dyn Fn() + Sync)>,
+    /// When set (e.g. by a Ctrl-C handler), the cases not yet started are skipped and the sweep
+    /// returns [`BusdynError::Interrupted`].
+    pub cancel: Option<&'a AtomicBool>,
+}
+
 /// Run the sweep on a pool of exactly `threads` workers, calling `progress()` after each case.
+///
+/// A 2 × 2 grid of the paper's stiffness and damping changes (first axis slowest); the rows are
+/// the same on any number of threads:
+///
+/// ```
+/// use busdyn_core::sweep::{Axis, RoadSource, SweepSpec, run_sweep};
+/// use busdyn_core::{BusParams, RunConfig};
+///
+/// let spec = SweepSpec {
+///     params: BusParams::ik301(),
+///     road: RoadSource::default_road(),
+///     run: RunConfig::default(),
+///     axes: vec![Axis::parse("stiffness=-50,50")?, Axis::parse("damping=-50,50")?],
+/// };
+/// let result = run_sweep(&spec, 2, None)?;
+/// assert_eq!(result.cases.len(), 4);
+/// let aw = |i: usize, j: usize| result.at(&[i, j]).unwrap().metrics.comfort.as_ref().unwrap().aw;
+/// assert!(aw(1, 0) > aw(0, 0), "stiffer springs, rougher ride");
+/// assert_eq!(result.at(&[1, 0]).unwrap().params.c_ra, 1_200_000.0);
+/// assert_eq!(run_sweep(&spec, 1, None)?.columns(), result.columns());
+/// # Ok::<(), busdyn_core::BusdynError>(())
+/// ```
 pub fn run_sweep(
     spec: &SweepSpec,
     threads: usize,
     progress: Option<&(dyn Fn() + Sync)>,
 ) -> Result<SweepResult> {
-    if !(1..=MAX_THREADS).contains(&threads) {
-        return Err(BusdynError::invalid(
-            "threads",
-            threads,
-            format!("1 to {MAX_THREADS}"),
-        ));
-    }
-    if spec.axes.is_empty() {
-        return Err(BusdynError::invalid(
-            "sweep axes",
-            "none",
-            "at least one axis",
-        ));
-    }
-    spec.run.validate()?;
-    spec.params.validate()?;
-    check_distinct(&spec.axes)?;
-    let (cases, roads) = prepare(spec)?;
-    // More workers than cases would only start idle threads.
-    let threads = threads.min(cases.len());
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| {
-            BusdynError::invalid(
-                "threads",
-                threads,
-                format!("a pool that can be started ({e})"),
-            )
-        })?;
-    // Geometry, speed and road fixed across the grid: sample the wheel inputs once.
-    let shared_input = if varies_input(&spec.axes) {
-        None
-    } else {
-        Some(spec.run.sample_input(&roads[0], spec.params.wheelbase())?)
-    };
-    let results: Vec<Result<CaseResult>> = pool.install(|| {
-        cases
-            .par_iter()
-            .enumerate()
-            .map(|(index, case)| {
-                let r = evaluate(case, &roads[case.road], shared_input.as_ref())
-                    .map_err(|e| describe_case(spec, &case.coords, e));
+    run_sweep_with(
+        spec,
+        threads,
+        SweepControl {
+            progress,
+            cancel: None,
+        },
+    )
+}
+
+/// Run the sweep on a pool of exactly `threads` workers under `control` (linear vehicle).
+pub fn run_sweep_with(
+    spec: &SweepSpec,
+    threads: usize,
+    control: SweepControl<'_>,
+) -> Result<SweepResult> {
+    run_nonlinear_sweep(spec, &Nonlinear::default(), threads, control)
+}
+
+/// [`run_sweep_with`] for a vehicle with nonlinear settings `nonlinear` (the base that nonlinear
+/// axes change). Cases whose settings are neutral run the linear model; the others run the
+/// nonlinear model with the spec's solver (`auto`: dopri5).
+pub fn run_nonlinear_sweep(
+    spec: &SweepSpec,
+    nonlinear: &Nonlinear,
+    threads: usize,
+    control: SweepControl<'_>,
+) -> Result<SweepResult> {
+    run_sweep_cases(spec, nonlinear, None, threads, control)
+}
+
+/// Number of cases of the grid of `axes` (the product of their lengths).
+pub fn grid_size(axes: &[Axis]) -> usize {
+    axes.iter().map(Axis::len).product()
+}
+
+/// [`run_nonlinear_sweep`] restricted to the cases `cases` (grid order, `None`: all): the
+/// rows are exactly those of the whole sweep (same `index` and values), so chunks run on
+/// different machines and concatenated in order equal the whole sweep.
+pub fn run_sweep_cases(
+    spec: &SweepSpec,
+    nonlinear: &Nonlinear,
+    cases: Option<std::ops::Range<usize>>,
+    threads: usize,
+    control: SweepControl<'_>,
+) -> Result<SweepResult> {
+    let progress = control.progress;
+    let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+    let plan = Plan::new(spec, nonlinear, threads, cases)?;
+    let results: Vec<Result<CaseResult>> = plan.pool.install(|| {
+        (0..plan.cases.len())
+            .into_par_iter()
+            .map(|index| {
+                if cancelled() {
+                    return Err(BusdynError::Interrupted {
+                        what: "sweep".into(),
+                    });
+                }
+                let r = plan.run_case(spec, index);
                 if let Some(p) = progress {
                     p();
                 }
-                r.map(|metrics| CaseResult {
-                    index,
-                    coords: case.coords.clone(),
-                    params: case.params,
-                    speed_kmh: case.run.speed_kmh,
-                    seed: case.seed,
-                    class: case.class,
-                    metrics,
-                })
+                r
             })
             .collect()
     });
+    if cancelled() {
+        let done = results.iter().filter(|r| r.is_ok()).count();
+        return Err(BusdynError::Interrupted {
+            what: format!("sweep after {done} of {} cases", results.len()),
+        });
+    }
     let cases = results.into_iter().collect::<Result<Vec<_>>>()?;
     Ok(SweepResult {
         axes: spec.axes.clone(),
@@ -292,11 +391,107 @@ pub fn run_sweep(
     })
 }
 
+/// A checked sweep ready to run: its cases, the distinct roads they use, the worker pool and
+/// the wheel inputs when every case shares them.
+struct Plan {
+    /// Grid index of `cases[0]`.
+    first: usize,
+    cases: Vec<Case>,
+    roads: Vec<Profile>,
+    pool: rayon::ThreadPool,
+    shared_input: Option<SampledInput>,
+}
+
+impl Plan {
+    /// Validate `spec` and `nonlinear`, expand the grid and start a pool of `threads` workers
+    /// (no more than there are cases).
+    fn new(
+        spec: &SweepSpec,
+        nonlinear: &Nonlinear,
+        threads: usize,
+        range: Option<std::ops::Range<usize>>,
+    ) -> Result<Self> {
+        if !(1..=MAX_THREADS).contains(&threads) {
+            return Err(BusdynError::invalid(
+                "threads",
+                threads,
+                format!("1 to {MAX_THREADS}"),
+            ));
+        }
+        if spec.axes.is_empty() {
+            return Err(BusdynError::invalid(
+                "sweep axes",
+                "none",
+                "at least one axis",
+            ));
+        }
+        spec.run.validate()?;
+        spec.params.validate()?;
+        nonlinear.validate()?;
+        check_distinct(&spec.axes)?;
+        let total = grid_size(&spec.axes);
+        let range = range.unwrap_or(0..total);
+        if range.start >= range.end || range.end > total {
+            return Err(BusdynError::invalid(
+                "sweep cases",
+                format!("{}..{}", range.start, range.end),
+                format!("a non-empty range of case indices within 0..{total}"),
+            ));
+        }
+        let first = range.start;
+        let (cases, roads) = prepare(spec, nonlinear, range)?;
+        // More workers than cases would only start idle threads.
+        let threads = threads.min(cases.len());
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| {
+                BusdynError::invalid(
+                    "threads",
+                    threads,
+                    format!("a pool that can be started ({e})"),
+                )
+            })?;
+        // Geometry, speed and road fixed across the grid: sample the wheel inputs once.
+        let shared_input = if varies_input(&spec.axes) {
+            None
+        } else {
+            Some(spec.run.sample_input(&roads[0], spec.params.wheelbase())?)
+        };
+        Ok(Self {
+            first,
+            cases,
+            roads,
+            pool,
+            shared_input,
+        })
+    }
+
+    /// Run the plan's case `i` (grid index `first + i`) of `spec`; an error names the case's
+    /// axis values.
+    fn run_case(&self, spec: &SweepSpec, i: usize) -> Result<CaseResult> {
+        let case = &self.cases[i];
+        let index = self.first + i;
+        let metrics = evaluate(case, &self.roads[case.road], self.shared_input.as_ref())
+            .map_err(|e| describe_case(spec, &case.coords, e))?;
+        Ok(CaseResult {
+            index,
+            coords: case.coords.clone(),
+            params: case.params,
+            nonlinear: case.nonlinear.as_ref().map(|m| m.nonlinear.clone()),
+            speed_kmh: case.run.speed_kmh,
+            seed: case.seed,
+            class: case.class,
+            metrics,
+        })
+    }
+}
+
 /// Two axes may not change the same thing: the later one would silently override the earlier.
 fn check_distinct(axes: &[Axis]) -> Result<()> {
     let touched = |a: &Axis| -> Vec<&'static str> {
         match &a.target {
-            Target::Params(n) => n.clone(),
+            Target::Params(n) | Target::Nonlinear(n) => n.clone(),
             Target::Speed => vec!["speed_kmh"],
             Target::Seed => vec!["seed"],
             Target::Class => vec!["class"],
@@ -319,6 +514,7 @@ fn check_distinct(axes: &[Axis]) -> Result<()> {
 fn varies_input(axes: &[Axis]) -> bool {
     axes.iter().any(|a| match &a.target {
         Target::Params(n) => n.iter().any(|p| *p == "a" || *p == "b"),
+        Target::Nonlinear(_) => false,
         _ => true,
     })
 }
@@ -335,27 +531,46 @@ fn evaluate(case: &Case, road: &Profile, shared: Option<&SampledInput>) -> Resul
         }
     };
     let x0 = case.run.initial_state(&model, &input.samples[0])?;
+    let Some(nl) = &case.nonlinear else {
+        return streaming::linear_case_metrics(&model, &case.run, input, &x0);
+    };
     let n = input.len();
     let mut driver = Vec::with_capacity(n);
     let mut axle = [Vec::with_capacity(n), Vec::with_capacity(n)];
     let mut load = [Vec::with_capacity(n), Vec::with_capacity(n)];
-    case.run.solver.integrate(&model, input, &x0, &mut |k, x| {
-        let u = input.samples[k];
-        let r = input.rate(k);
-        let acc = model.accelerations(x, &u, &r);
-        let z = model.tyre_loads(x, &u, &r);
+    let mut record = |acc: &crate::model::Vec6, z: [f64; 2]| {
         driver.push(acc[dof::DRIVER]);
         axle[0].push(acc[dof::FRONT_AXLE]);
         axle[1].push(acc[dof::REAR_AXLE]);
         load[0].push(z[0]);
         load[1].push(z[1]);
-    })?;
+    };
+    let mut meter = EnergyMeter::new(&case.params, &nl.laws, input.step_s);
+    let mut events = EventCounter::default();
+    let mut contact = Vec::with_capacity(n);
+    case.run
+        .solver
+        .integrate_nonlinear(nl, input, &x0, &mut |k, x| {
+            let u = input.samples[k];
+            let r = input.rate(k);
+            let left = if k > 0 { input.rate(k - 1) } else { r };
+            let smp = nl.sample(x, &u, &left, &r);
+            meter.push(k, x, input, &smp.acc_left, &smp.acc);
+            events.push(smp.flags);
+            contact.push(smp.f[link::CUSHION]);
+            record(&smp.acc, [smp.f[link::FRONT_TYRE], smp.f[link::REAR_TYRE]]);
+        })?;
     RunMetrics::compute(
         &model,
         &case.run,
         &driver,
         [&axle[0], &axle[1]],
         [&load[0], &load[1]],
+        RunExtras {
+            seat_contact_force_n: Some(&contact),
+            dissipation: meter.finish(case.run.speed_m_s()),
+            events: Some(events.finish()),
+        },
     )
 }
 
@@ -365,12 +580,9 @@ fn describe_case(spec: &SweepSpec, coords: &[usize], e: BusdynError) -> BusdynEr
         .axes
         .iter()
         .zip(coords)
-        .map(|(a, &i)| {
-            if a.target == Target::Class {
-                format!("{} = {}", a.name, a.classes[i])
-            } else {
-                format!("{} = {}", a.column_name(), a.values[i])
-            }
+        .map(|(a, &i)| match &a.values {
+            AxisValues::Classes(_) => format!("{} = {}", a.name, a.value_label(i)),
+            AxisValues::Numbers(_) => format!("{} = {}", a.column_name(), a.value_label(i)),
         })
         .collect();
     BusdynError::InCase {
@@ -380,7 +592,11 @@ fn describe_case(spec: &SweepSpec, coords: &[usize], e: BusdynError) -> BusdynEr
 }
 
 /// Expand the grid into cases and build the distinct roads they need.
-fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
+fn prepare(
+    spec: &SweepSpec,
+    base_nl: &Nonlinear,
+    range: std::ops::Range<usize>,
+) -> Result<(Vec<Case>, Vec<Profile>)> {
     let dims: Vec<usize> = spec.axes.iter().map(Axis::len).collect();
     let total: usize = dims
         .iter()
@@ -396,11 +612,17 @@ fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
                 "at most 10^7 cases",
             )
         })?;
+    crate::limits::check_memory(
+        "sweep results",
+        range.len().min(total) as f64 * BYTES_PER_CASE,
+        "split the grid into several sweeps (each writes its own --out file), or use Python's \
+         busdyn.sweep(..., out=...) which writes rows as it goes",
+    )?;
     let road_axes = spec
         .axes
         .iter()
         .any(|a| matches!(a.target, Target::Seed | Target::Class));
-    if road_axes && matches!(spec.road, RoadSource::Fixed(_)) {
+    if road_axes && spec.road.recipe().is_none() {
         return Err(BusdynError::invalid(
             "sweep axis seed/class",
             "a fixed road profile",
@@ -409,8 +631,8 @@ fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
     }
     let mut roads: Vec<Profile> = Vec::new();
     let mut road_keys: Vec<(Option<u64>, Option<RoadClass>)> = Vec::new();
-    let mut cases = Vec::with_capacity(total);
-    for index in 0..total {
+    let mut cases = Vec::with_capacity(range.len().min(total));
+    for index in range {
         let mut rem = index;
         let mut coords = vec![0; dims.len()];
         for j in (0..dims.len()).rev() {
@@ -418,19 +640,29 @@ fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
             rem /= dims[j];
         }
         let mut params = spec.params;
+        let mut nl = base_nl.clone();
         let mut run = spec.run;
         let (mut seed, mut class) = (None, None);
         for (a, &i) in spec.axes.iter().zip(&coords) {
-            match a.target {
-                Target::Params(_) => a.apply_params(i, &spec.params, &mut params)?,
-                Target::Speed => run.speed_kmh = a.values[i],
-                Target::Seed => seed = Some(a.values[i] as u64),
-                Target::Class => class = Some(a.classes[i]),
+            match (&a.target, &a.values) {
+                (Target::Params(_), _) => a.apply_params(i, &spec.params, &mut params)?,
+                (Target::Nonlinear(_), _) => a
+                    .apply_nonlinear(i, base_nl, &mut nl)
+                    .map_err(|e| describe_case(spec, &coords, e))?,
+                (Target::Speed, AxisValues::Numbers(v)) => run.speed_kmh = v[i],
+                (Target::Seed, AxisValues::Numbers(v)) => seed = Some(v[i] as u64),
+                (Target::Class, AxisValues::Classes(c)) => class = Some(c[i]),
+                _ => unreachable!("axis constructors pair targets with their kind of values"),
             }
         }
         params
             .validate()
             .map_err(|e| describe_case(spec, &coords, e))?;
+        let nonlinear = if nl.is_linear() {
+            None
+        } else {
+            Some(NonlinearModel::new(&params, &nl).map_err(|e| describe_case(spec, &coords, e))?)
+        };
         let key = (seed, class);
         let road = match road_keys.iter().position(|k| *k == key) {
             Some(r) => r,
@@ -440,13 +672,14 @@ fn prepare(spec: &SweepSpec) -> Result<(Vec<Case>, Vec<Profile>)> {
                 roads.len() - 1
             }
         };
-        let (seed, class) = match &spec.road {
-            RoadSource::Synthetic(s) => (Some(seed.unwrap_or(s.iso.seed)), class.or(s.class)),
-            RoadSource::Fixed(_) => (None, None),
+        let (seed, class) = match spec.road.recipe() {
+            Some(s) => (Some(seed.unwrap_or(s.iso.seed)), class.or(s.class)),
+            None => (None, None),
         };
         cases.push(Case {
             coords,
             params,
+            nonlinear,
             run,
             road,
             seed,

@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 
 use super::{AnalogStage, StageKind, Weighting};
 use crate::error::{BusdynError, Result};
-use crate::metrics::sos::{Biquad, SosFilter};
+use crate::metrics::sos::{Biquad, SosFilter, prewarp};
 
 /// Frequencies in the numerator fit.
 const FIT_POINTS: usize = 256;
@@ -20,36 +20,15 @@ pub(super) fn design(w: Weighting, fs_hz: f64) -> Result<SosFilter> {
     let sections = w
         .stages()
         .map(|st| match st.kind {
-            StageKind::HighPass | StageKind::Step => {
-                Ok(bilinear(&st, prewarp(st.corner_hz, fs_hz)))
-            }
+            StageKind::HighPass | StageKind::Step => Ok(Biquad::bilinear(
+                st.num,
+                st.den,
+                prewarp(st.corner_hz, fs_hz),
+            )),
             StageKind::LowPass | StageKind::Transition => matched_fit(&st, fs_hz, f2),
         })
         .collect::<Result<Vec<_>>>()?;
     SosFilter::new(fs_hz, sections)
-}
-
-/// Bilinear-transform constant c (s = c·(1 − z⁻¹)/(1 + z⁻¹)) that maps the analog frequency
-/// `f_hz` exactly onto the same digital frequency.
-fn prewarp(f_hz: f64, fs_hz: f64) -> f64 {
-    let w = 2.0 * PI * f_hz;
-    w / (w / (2.0 * fs_hz)).tan()
-}
-
-/// Bilinear transform of one analog biquad with constant `c`.
-fn bilinear(st: &AnalogStage, c: f64) -> Biquad {
-    let [n2, n1, n0] = st.num;
-    let [d2, d1, d0] = st.den;
-    let c2 = c * c;
-    let a0 = d2 * c2 + d1 * c + d0;
-    Biquad {
-        b: [
-            (n2 * c2 + n1 * c + n0) / a0,
-            2.0 * (n0 - n2 * c2) / a0,
-            (n2 * c2 - n1 * c + n0) / a0,
-        ],
-        a: [2.0 * (d0 - d2 * c2) / a0, (d2 * c2 - d1 * c + d0) / a0],
-    }
 }
 
 /// Denominator with the analog poles mapped by z = e^{pT}: returns a1, a2 and the values
@@ -202,4 +181,146 @@ fn min_phase(big_b: [f64; 3]) -> Option<[f64; 3]> {
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// |b0 + b1 e^{−jω} + b2 e^{−2jω}|², straight from the coefficients.
+    fn mag2(b: [f64; 3], omega: f64) -> f64 {
+        let re = b[0] + b[1] * omega.cos() + b[2] * (2.0 * omega).cos();
+        let im = b[1] * omega.sin() + b[2] * (2.0 * omega).sin();
+        re * re + im * im
+    }
+
+    /// The three numbers (B(1)², B(−1)², −4 b0 b2) that `basis` combines into |B|².
+    fn big_b(b: [f64; 3]) -> [f64; 3] {
+        let (dc, ny) = (b[0] + b[1] + b[2], b[0] - b[1] + b[2]);
+        [dc * dc, ny * ny, -4.0 * b[0] * b[2]]
+    }
+
+    fn close(a: [f64; 3], b: [f64; 3], tol: f64) -> bool {
+        a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= tol)
+    }
+
+    #[test]
+    fn basis_gives_the_squared_magnitude_of_any_real_second_order_numerator() {
+        // Expanding |B|² = b0² + b1² + b2² + 2 b1 (b0 + b2) cos ω + 2 b0 b2 cos 2ω and using
+        // cos²(ω/2) = (1 + cos ω)/2, sin²(ω/2) = (1 − cos ω)/2, sin²ω = (1 − cos 2ω)/2 gives
+        // B(1)² cos²(ω/2) + B(−1)² sin²(ω/2) − 4 b0 b2 sin²ω.
+        for b in [
+            [1.0, -1.2, 0.72],
+            [0.3, 2.0, -0.7],
+            [1.0, 2.0, 1.0],
+            [2.0, -2.0, 0.5],
+        ] {
+            for k in 0..=64 {
+                let omega = PI * k as f64 / 64.0;
+                let want = mag2(b, omega);
+                let got = dot(&big_b(b), &basis(omega));
+                assert!(
+                    (got - want).abs() <= 1e-12 * (1.0 + want),
+                    "{b:?} at ω = {omega}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn lstsq3_recovers_an_exact_fit_on_the_design_basis() {
+        // Rows of the real use (the basis on a log grid up to Nyquist); y = R x exactly.
+        let x_true = [0.25, 20.25, -4.0];
+        let mut rows: Vec<[f64; 3]> = (0..256)
+            .map(|i| basis(PI * 1e-3f64.powf(1.0 - i as f64 / 255.0)))
+            .collect();
+        let mut y: Vec<f64> = rows.iter().map(|r| dot(r, &x_true)).collect();
+        let x = lstsq3(&mut rows, &mut y).unwrap();
+        assert!(close(x, x_true, 1e-11), "{x:?}");
+    }
+
+    #[test]
+    fn lstsq3_equals_the_normal_equations_solved_by_cramers_rule() {
+        // An inconsistent, well-conditioned system: min ‖R x − y‖ solves (RᵀR) x = Rᵀy, which is
+        // solved here independently by Cramer's rule.
+        let rows: Vec<[f64; 3]> = (0..40)
+            .map(|i| {
+                let t = i as f64 / 39.0;
+                [1.0, t, (3.0 * t).sin()]
+            })
+            .collect();
+        let y: Vec<f64> = (0..40).map(|i| ((i * 7 % 11) as f64 - 5.0) / 3.0).collect();
+        let mut n = [[0.0; 3]; 3];
+        let mut rhs = [0.0; 3];
+        for (r, yi) in rows.iter().zip(&y) {
+            for j in 0..3 {
+                rhs[j] += r[j] * yi;
+                for k in 0..3 {
+                    n[j][k] += r[j] * r[k];
+                }
+            }
+        }
+        let det = |m: [[f64; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
+        let d = det(n);
+        let cramer: [f64; 3] = std::array::from_fn(|c| {
+            let mut m = n;
+            for (row, r) in m.iter_mut().zip(&rhs) {
+                row[c] = *r;
+            }
+            det(m) / d
+        });
+        let x = lstsq3(&mut rows.clone(), &mut y.clone()).unwrap();
+        let scale = cramer.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(close(x, cramer, 1e-10 * scale), "{x:?} vs {cramer:?}");
+    }
+
+    #[test]
+    fn lstsq3_refuses_dependent_columns() {
+        // Third column = first + second: the basis would be degenerate on this grid.
+        let mut rows: Vec<[f64; 3]> = (0..10).map(|i| [1.0, i as f64, 1.0 + i as f64]).collect();
+        let mut y = vec![1.0; 10];
+        assert!(lstsq3(&mut rows, &mut y).is_none());
+        let mut zero_col: Vec<[f64; 3]> = (0..10).map(|i| [1.0, 0.0, i as f64]).collect();
+        assert!(lstsq3(&mut zero_col, &mut [1.0; 10]).is_none());
+    }
+
+    #[test]
+    fn min_phase_returns_the_minimum_phase_numerator_of_a_squared_magnitude() {
+        // Complex zeros inside the circle (|z| = √0.72): the polynomial itself.
+        let b = [1.0, -1.2, 0.72];
+        assert!(close(min_phase(big_b(b)).unwrap(), b, 1e-12));
+        // Its mirror image [0.72, −1.2, 1] (zeros outside) has the same |B|: same answer.
+        assert!(close(
+            min_phase(big_b([0.72, -1.2, 1.0])).unwrap(),
+            b,
+            1e-12
+        ));
+        // Real zeros 0.5 and 2, B(1) < 0: reflecting 2 → 1/2 (gain |2|) and flipping the sign
+        // gives 2 (1 − 0.5 z⁻¹)² = [2, −2, 0.5].
+        assert!(close(
+            min_phase(big_b([1.0, -2.5, 1.0])).unwrap(),
+            [2.0, -2.0, 0.5],
+            1e-12
+        ));
+        // A double zero on the circle at z = −1 (a low-pass numerator) is kept.
+        assert!(close(
+            min_phase(big_b([1.0, 2.0, 1.0])).unwrap(),
+            [1.0, 2.0, 1.0],
+            1e-12
+        ));
+    }
+
+    #[test]
+    fn min_phase_refuses_what_is_not_a_squared_magnitude() {
+        // B(1)² = 0: no numerator with B(1) > 0.
+        assert!(min_phase(big_b([1.0, 0.0, -1.0])).is_none());
+        // B(−1)² < 0 cannot be a square.
+        assert!(min_phase([1.0, -0.5, 0.0]).is_none());
+        // 1 − 3 sin²ω is negative at ω = π/2: no real polynomial has it as |B|².
+        assert!(min_phase([1.0, 1.0, -3.0]).is_none());
+    }
 }

@@ -1,5 +1,6 @@
 //! ISO 2631-1 frequency weightings (ISO 2631-1:1997 Annex A, ISO 8041-1:2017 Table 3): the
-//! analog definition, its exact complex response, and a digital filter for sampled signals.
+//! analog definition, its exact complex response, and a digital filter for sampled signals (see
+//! docs/metrics.md, "Frequency weightings").
 //!
 //! Every weighting is one cascade of four analog stages (s = j2πf):
 //! band-limiting high-pass `Hh = s²/(s² + ω1/Q1·s + ω1²)`, band-limiting low-pass
@@ -101,6 +102,9 @@ impl AnalogStage {
 }
 
 impl Weighting {
+    /// Names accepted on the command line and in Python, in the order of [`Weighting::ALL`].
+    pub const NAMES: [&'static str; 7] = ["Wk", "Wd", "Wc", "We", "Wf", "Wj", "Wb"];
+
     /// All weightings, in the order ISO 2631-1 introduces them.
     pub const ALL: [Weighting; 7] = [
         Weighting::Wk,
@@ -238,6 +242,19 @@ impl Weighting {
         self.response(f_hz).norm()
     }
 
+    /// [`response`](Self::response) at a frequency given by a user: a non-finite frequency is
+    /// an error, not a NaN.
+    pub fn response_at(self, f_hz: f64) -> Result<Complex<f64>> {
+        if !f_hz.is_finite() {
+            return Err(BusdynError::invalid(
+                format!("{self} weighting frequency (Hz)"),
+                f_hz,
+                "a finite frequency",
+            ));
+        }
+        Ok(self.response(f_hz))
+    }
+
     /// Lowest sample rate [`design`](Self::design) accepts, Hz: 2.5·f2 = 250 Hz for the
     /// weightings band-limited at 100 Hz, 1.575 Hz for Wf.
     ///
@@ -270,6 +287,19 @@ impl Weighting {
     ///
     /// Errors if `fs_hz` is not positive and finite, or is below
     /// [`min_sample_rate_hz`](Self::min_sample_rate_hz).
+    ///
+    /// ISO 2631-1:1997 Table 3 gives Wk a factor of 1.054 at 6.3 Hz (its maximum) and 0.482 at
+    /// 1 Hz; the filter at 1 kHz follows:
+    ///
+    /// ```
+    /// use busdyn_core::metrics::weighting::Weighting;
+    ///
+    /// let wk = Weighting::Wk.design(1000.0)?;
+    /// assert!((wk.magnitude(6.3) / 1.054 - 1.0).abs() < 3e-3);
+    /// assert!((wk.magnitude(1.0) / 0.482 - 1.0).abs() < 3e-3);
+    /// assert!(Weighting::Wk.design(200.0).is_err()); // below 2.5 × 100 Hz
+    /// # Ok::<(), busdyn_core::BusdynError>(())
+    /// ```
     pub fn design(self, fs_hz: f64) -> Result<SosFilter> {
         validate::sample_rate(&format!("{self} weighting"), fs_hz)?;
         let min = self.min_sample_rate_hz();
@@ -310,11 +340,14 @@ impl FromStr for Weighting {
 }
 
 /// Weights `signal` (sampled at `fs_hz`, any unit) with `w` through the digital filter of
-/// [`Weighting::design`], causally from rest. Output has the unit of the input.
+/// [`Weighting::design`], causally, starting in the steady state of the record's mean (see
+/// [`crate::metrics::SosFilter::apply_with_history`]): the same as removing the mean and
+/// filtering from rest, since every weighting blocks DC. Output has the unit of the input.
 /// Errors for an empty or non-finite signal and for a sample rate the weighting cannot use.
 pub fn weight(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<Vec<f64>> {
     let what = format!("{w} weighting");
     validate::signal(&what, signal, 1, "a signal to weight")?;
     let filter = w.design(fs_hz)?;
-    Ok(filter.apply(signal))
+    let mean = signal.iter().sum::<f64>() / signal.len() as f64;
+    Ok(filter.apply_with_history(signal, mean))
 }

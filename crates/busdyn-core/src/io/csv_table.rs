@@ -1,0 +1,151 @@
+//! The CSV reading shared by road profiles and signal records: a header line, `#` comments,
+//! blank lines skipped, and finite numbers, with every error naming the file and the line.
+//! Rows are parsed one at a time into one reused record, so a file is never held twice in
+//! memory (the caller streams each row into its columns).
+
+use std::io::Read;
+
+use csv::StringRecord;
+
+use crate::error::{BusdynError, Result};
+
+/// A CSV source positioned after its header; [`CsvTable::next_row`] yields the data rows.
+pub(crate) struct CsvTable<R: Read> {
+    /// Column names as written.
+    pub names: Vec<String>,
+    /// 1-based line of the header.
+    pub header_line: usize,
+    rdr: csv::Reader<NonBlank<R>>,
+    rec: StringRecord,
+    line: usize,
+}
+
+/// Read the header of a CSV source; `expected` describes the header for error messages.
+pub(crate) fn read_table<R: Read>(reader: R, source: &str, expected: &str) -> Result<CsvTable<R>> {
+    let rdr = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .trim(csv::Trim::All)
+        .comment(Some(b'#'))
+        .flexible(true)
+        .from_reader(NonBlank {
+            inner: reader,
+            seen_text: false,
+        });
+    let mut t = CsvTable {
+        names: Vec::new(),
+        header_line: 0,
+        rdr,
+        rec: StringRecord::new(),
+        line: 0,
+    };
+    if t.advance(source)? {
+        t.names = t.rec.iter().map(str::to_string).collect();
+        t.header_line = t.line;
+    } else if !t.rdr.get_ref().seen_text {
+        return Err(BusdynError::file(
+            source,
+            0,
+            format!("the file is empty; expected a header {expected} and data rows"),
+        ));
+    } else {
+        return Err(BusdynError::file(
+            source,
+            0,
+            format!("no header line; expected {expected}"),
+        ));
+    }
+    if t.names.iter().all(|n| n.parse::<f64>().is_ok()) {
+        return Err(BusdynError::file(
+            source,
+            t.header_line,
+            format!(
+                "missing header: found numbers `{}`; the first line must name the columns, {expected}",
+                t.names.join(",")
+            ),
+        ));
+    }
+    Ok(t)
+}
+
+impl<R: Read> CsvTable<R> {
+    /// Moves to the next non-blank row; false at the end.
+    fn advance(&mut self, source: &str) -> Result<bool> {
+        loop {
+            let more = self.rdr.read_record(&mut self.rec).map_err(|e| {
+                BusdynError::file(
+                    source,
+                    e.position().map_or(0, |p| p.line() as usize),
+                    format!("unreadable CSV: {e}"),
+                )
+            })?;
+            if !more {
+                return Ok(false);
+            }
+            if self.rec.iter().all(|c| c.is_empty()) {
+                continue;
+            }
+            self.line = self.rec.position().map_or(0, |p| p.line() as usize);
+            return Ok(true);
+        }
+    }
+
+    /// The next data row's 1-based line, or `None` at the end; read its cells with
+    /// [`CsvTable::cells`] and [`CsvTable::number`].
+    pub fn next_row(&mut self, source: &str) -> Result<Option<usize>> {
+        Ok(self.advance(source)?.then_some(self.line))
+    }
+
+    /// Number of cells in the current row.
+    pub fn cells(&self) -> usize {
+        self.rec.len()
+    }
+
+    /// Cell `j` of the current row (at `line`) as a finite number.
+    pub fn number(&self, source: &str, line: usize, j: usize) -> Result<f64> {
+        let name = &self.names[j];
+        let cell = self.rec.get(j).ok_or_else(|| {
+            BusdynError::file(
+                source,
+                line,
+                format!(
+                    "{} cells, but column `{name}` is number {}",
+                    self.rec.len(),
+                    j + 1
+                ),
+            )
+        })?;
+        let v: f64 = cell.parse().map_err(|_| {
+            BusdynError::file(
+                source,
+                line,
+                format!("column `{name}`: `{cell}` is not a number"),
+            )
+        })?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(BusdynError::file(
+                source,
+                line,
+                format!("column `{name}`: {cell} is not a finite number"),
+            ))
+        }
+    }
+}
+
+/// Passes bytes through and notes whether any was not whitespace (to tell an empty file from
+/// one holding only comments).
+struct NonBlank<R> {
+    inner: R,
+    seen_text: bool,
+}
+
+impl<R: Read> Read for NonBlank<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        if !self.seen_text {
+            self.seen_text = buf[..n].iter().any(|b| !b.is_ascii_whitespace());
+        }
+        Ok(n)
+    }
+}

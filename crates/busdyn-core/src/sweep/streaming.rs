@@ -1,0 +1,100 @@
+//! The metrics of one linear sweep case, streamed out of the recurrence: each sample's
+//! accelerations, tyre loads and energy-meter step are computed once, as the state leaves the
+//! integrator, and only the three histories the metrics read in full (driver acceleration for
+//! the ISO 2631-1 filter and spectrum, the tyre loads for the percentile and the two-pass
+//! spread) plus the axle accelerations are kept, in per-thread buffers reused from case to
+//! case (they stay in cache and are never reallocated). The arithmetic is the same as
+//! [`crate::run::simulate`] followed by [`RunMetrics::of_response`], so the numbers are
+//! identical (tests/it/sweep_scale.rs checks them bit for bit).
+
+use std::cell::RefCell;
+
+use crate::assessment::{RunExtras, RunMetrics};
+use crate::energy::EnergyMeter;
+use crate::error::Result;
+use crate::excitation::SampledInput;
+use crate::model::{Model, State, dof};
+use crate::run::RunConfig;
+use crate::solver::{FohDiscretisation, SolverKind};
+
+/// The histories a case's metrics read, reused across the cases a thread runs.
+#[derive(Default)]
+struct Buffers {
+    driver: Vec<f64>,
+    axle: [Vec<f64>; 2],
+    load: [Vec<f64>; 2],
+}
+
+impl Buffers {
+    fn clear(&mut self, n: usize) {
+        let [a0, a1] = &mut self.axle;
+        let [l0, l1] = &mut self.load;
+        for v in [&mut self.driver, a0, a1, l0, l1] {
+            v.clear();
+            v.reserve(n);
+        }
+    }
+}
+
+thread_local! {
+    // Boxed, so the thread-local itself is one pointer: a Python extension loaded with dlopen
+    // has little static TLS room (glibc's surplus), and the import fails when it runs out.
+    static BUFFERS: RefCell<Option<Box<Buffers>>> = const { RefCell::new(None) };
+}
+
+/// [`RunMetrics`] of the linear `model` driven by `input` under `run`, from the initial state
+/// `x0`, without building a [`crate::run::Response`].
+pub(super) fn linear_case_metrics(
+    model: &Model,
+    run: &RunConfig,
+    input: &SampledInput,
+    x0: &State,
+) -> Result<RunMetrics> {
+    BUFFERS.with(|cell| {
+        let mut slot = cell.borrow_mut();
+        let b: &mut Buffers = slot.get_or_insert_with(Box::default);
+        b.clear(input.len());
+        let laws = crate::nonlinear::linear_laws(&model.params);
+        let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);
+        let mut prev_rate = None;
+        let mut sample = |k: usize, x: &State| {
+            let u = input.samples[k];
+            let r = input.rate(k);
+            let acc = model.accelerations(x, &u, &r);
+            // The interval before the sample had the previous rate (tyre damping makes q̈ jump).
+            let left = match prev_rate {
+                Some(p) => acc + model.rate_accelerations(&(p - r)),
+                None => acc,
+            };
+            prev_rate = Some(r);
+            meter.push_sample(x, &u, &r, &left, &acc);
+            let z = model.tyre_loads(x, &u, &r);
+            b.driver.push(acc[dof::DRIVER]);
+            b.axle[0].push(acc[dof::FRONT_AXLE]);
+            b.axle[1].push(acc[dof::REAR_AXLE]);
+            b.load[0].push(z[0]);
+            b.load[1].push(z[1]);
+        };
+        match run.solver.kind.resolve(false) {
+            // The exact recurrence, generic in its output, inlines the sample above.
+            SolverKind::Exact | SolverKind::Auto => {
+                run.solver.check_run(input)?;
+                FohDiscretisation::from_model(model, input.step_s)?.run(input, x0, &mut sample)?;
+            }
+            _ => {
+                run.solver.integrate(model, input, x0, &mut sample)?;
+            }
+        }
+        RunMetrics::compute(
+            model,
+            run,
+            &b.driver,
+            [&b.axle[0], &b.axle[1]],
+            [&b.load[0], &b.load[1]],
+            RunExtras {
+                dissipation: meter.finish(run.speed_m_s()),
+                ..RunExtras::default()
+            },
+        )
+    })
+}

@@ -1,0 +1,107 @@
+//! A vehicle: the linear parameters of the paper's model with the nonlinear settings of its
+//! `[nonlinear]` table (docs/nonlinear.md), loaded together from one parameter file.
+
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::nonlinear::Nonlinear;
+use crate::params::{BusParams, parse_vehicle};
+use crate::road::Profile;
+use crate::run::{RunConfig, Simulation, simulate_nonlinear};
+
+/// The shipped example of an IK-301 with nonlinear characteristics (`data/ik301_nonlinear.toml`).
+pub const IK301_NONLINEAR_TOML: &str = include_str!("../../../data/ik301_nonlinear.toml");
+
+/// Linear parameters and nonlinear settings of one vehicle.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct Vehicle {
+    /// The paper's parameters (geometry, masses, and the c, b that the nonlinear settings keep).
+    pub params: BusParams,
+    /// The nonlinear settings; the default is the linear model.
+    pub nonlinear: Nonlinear,
+}
+
+impl Vehicle {
+    /// The linear vehicle with these parameters.
+    pub fn linear(params: BusParams) -> Self {
+        Self {
+            params,
+            nonlinear: Nonlinear::default(),
+        }
+    }
+
+    /// Parse a TOML parameter file with an optional `[nonlinear]` table (unknown keys are
+    /// errors with their file:line; tables and the static equilibrium are checked).
+    pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
+        let (params, nl) = parse_vehicle(text, source, false)?;
+        Ok(Self {
+            params,
+            nonlinear: nl.unwrap_or_default(),
+        })
+    }
+
+    /// Parse a JSON parameter file with an optional `"nonlinear"` object.
+    pub fn from_json_str(text: &str, source: &str) -> Result<Self> {
+        let (params, nl) = parse_vehicle(text, source, true)?;
+        Ok(Self {
+            params,
+            nonlinear: nl.unwrap_or_default(),
+        })
+    }
+
+    /// Load a parameter file: JSON when its content starts with `{` or its name ends in
+    /// `.json`, TOML otherwise.
+    pub fn from_path(path: &std::path::Path) -> Result<Self> {
+        let (text, source, is_json) = crate::io::keyed::read_structured(path)?;
+        if is_json {
+            Self::from_json_str(&text, &source)
+        } else {
+            Self::from_toml_str(&text, &source)
+        }
+    }
+
+    /// True if the nonlinear settings are neutral (the linear model).
+    pub fn is_linear(&self) -> bool {
+        self.nonlinear.is_linear()
+    }
+
+    /// The parameter value called `name`: a linear parameter (`c_fa`) or a nonlinear setting
+    /// (`front_rebound_ratio`); `None` for an unknown name or an unset optional setting.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.params.get(name).or_else(|| self.nonlinear.get(name))
+    }
+
+    /// Set the linear parameter or nonlinear setting called `name` (not validated).
+    pub fn set(&mut self, name: &str, value: f64) -> Result<()> {
+        if crate::params::param_info(name).is_some() {
+            self.params.set(name, value)
+        } else {
+            self.nonlinear.set(name, value)
+        }
+    }
+
+    /// Check the parameters, the nonlinear settings and the static equilibrium.
+    pub fn validate(&self) -> Result<()> {
+        self.params.validate()?;
+        crate::nonlinear::NonlinearModel::new(&self.params, &self.nonlinear).map(|_| ())
+    }
+
+    /// Simulate the vehicle on `road` (see [`simulate_nonlinear`]).
+    pub fn simulate(&self, road: &Profile, run: &RunConfig) -> Result<Simulation> {
+        simulate_nonlinear(&self.params, &self.nonlinear, road, run)
+    }
+
+    /// The vehicle as a TOML document: the linear parameters, then the `[nonlinear]` table.
+    pub fn to_toml_string(&self) -> String {
+        let mut s = self.params.to_toml_string();
+        if !self.nonlinear.is_linear() {
+            let mut doc = toml::Table::new();
+            if let Ok(toml::Value::Table(t)) = toml::Value::try_from(&self.nonlinear) {
+                doc.insert("nonlinear".into(), toml::Value::Table(t));
+            }
+            s.push('\n');
+            s.push_str(&toml::to_string(&doc).unwrap_or_default());
+        }
+        s
+    }
+}

@@ -1,0 +1,34 @@
+//! The integration tests of busdyn-core in one test binary (one link step for CI).
+
+mod assess;
+mod assessment;
+mod common;
+mod energy;
+mod freq_fit;
+mod freq_frf;
+mod freq_modes;
+mod freq_spectral;
+mod freq_sweep;
+mod io;
+mod metrics_comfort;
+mod metrics_psd;
+mod metrics_road_load;
+mod metrics_stats;
+mod metrics_weighting;
+mod model;
+mod nonlinear;
+mod nonlinear_params;
+mod params;
+mod recommend;
+mod road;
+mod road_en13036;
+mod road_erd;
+mod road_filters;
+mod road_iri;
+mod road_options;
+mod road_psd;
+mod road_tracks;
+mod solvers;
+mod sweep;
+mod sweep_scale;
+mod validation;

@@ -1,0 +1,192 @@
+//! Sweeps at scale: the streamed case metrics equal a full simulation's, and Monte Carlo
+//! replicates over road realisations (seeds, determinism, refusals, interval coverage).
+
+use busdyn_core::assessment::RunMetrics;
+use busdyn_core::road::{RoadClass, RoadSpec};
+use busdyn_core::solver::SolverKind;
+use busdyn_core::sweep::{
+    Axis, RoadSource, SweepControl, SweepSpec, replicate_seed, run_replicates, run_sweep,
+};
+use busdyn_core::{BusParams, RunConfig, simulate};
+
+fn json(m: &RunMetrics) -> String {
+    // serde_json prints the shortest text that reads back to the same f64: equal text is
+    // equal bits.
+    serde_json::to_string(m).unwrap()
+}
+
+#[test]
+fn streamed_case_metrics_equal_the_full_simulation_bit_for_bit() {
+    // Reference: simulate (all 32 columns) + RunMetrics::of_response, the single-run route.
+    let mut road = RoadSpec::default_road();
+    road.iso.seed = 7;
+    let mut rough = RoadSpec::default_road();
+    rough.class = Some(RoadClass::C);
+    rough.iso = busdyn_core::road::Iso8608::class(RoadClass::C, 250.0, 0.05, 11);
+    let mut rk4 = RunConfig::default();
+    rk4.solver.kind = SolverKind::Rk4;
+    let mut eq = RunConfig {
+        duration_s: 3.0,
+        ..RunConfig::default()
+    };
+    eq.initial = busdyn_core::run::InitialState::Equilibrium;
+    for (road, run, vary) in [
+        (
+            RoadSpec::default_road(),
+            RunConfig::default(),
+            "stiffness=-50,50",
+        ),
+        (road, RunConfig::default(), "damping=-50,0,50"),
+        (rough, RunConfig::default(), "speed_kmh=40,120"),
+        (RoadSpec::default_road(), rk4, "b_ft=scale:0.5,2"),
+        (RoadSpec::default_road(), eq, "m_d=-20,20"),
+    ] {
+        let spec = SweepSpec {
+            params: BusParams::ik301(),
+            road: RoadSource::Synthetic(road.clone()),
+            run,
+            axes: vec![Axis::parse(vary).unwrap()],
+        };
+        let res = run_sweep(&spec, 2, None).unwrap();
+        let profile = spec.road.build(None, None).unwrap();
+        for case in &res.cases {
+            let mut r = run;
+            r.speed_kmh = case.speed_kmh;
+            let sim = simulate(&case.params, &profile, &r).unwrap();
+            let full = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
+            assert_eq!(
+                json(&case.metrics),
+                json(&full),
+                "{vary}, case {}",
+                case.index
+            );
+        }
+    }
+}
+
+fn small_spec(seed: u64) -> SweepSpec {
+    let mut road = RoadSpec::default_road();
+    road.iso.seed = seed;
+    SweepSpec {
+        params: BusParams::ik301(),
+        road: RoadSource::Synthetic(road),
+        run: RunConfig {
+            duration_s: 4.0,
+            ..RunConfig::default()
+        },
+        axes: vec![Axis::parse("stiffness=-50,50").unwrap()],
+    }
+}
+
+#[test]
+fn replicates_are_deterministic_for_any_thread_count_and_start_at_the_plain_sweep() {
+    // Seed 7, not the default road's 2021: the plain sweep on the default road uses the shipped
+    // profile, which matches its recipe rebuilt from seed 2021 only to about 1e-12.
+    let spec = small_spec(7);
+    let one = run_replicates(&spec, &Default::default(), 5, 1, SweepControl::default()).unwrap();
+    for threads in [2, 3] {
+        let many = run_replicates(
+            &spec,
+            &Default::default(),
+            5,
+            threads,
+            SweepControl::default(),
+        )
+        .unwrap();
+        assert_eq!(one.columns(), many.columns(), "{threads} threads");
+    }
+    assert_eq!(one.seeds[0], 7);
+    assert_eq!(one.seeds[3], replicate_seed(7, 3));
+    // Replicate 0 is the plain sweep on the road's own seed.
+    let plain = run_sweep(&spec, 2, None).unwrap();
+    assert_eq!(one.first.columns(), plain.columns());
+    let names: Vec<String> = one.columns().into_iter().map(|c| c.0).collect();
+    for n in [
+        "aw_m_s2_mean",
+        "aw_m_s2_std",
+        "aw_m_s2_ci95_lo",
+        "aw_m_s2_ci95_hi",
+    ] {
+        assert!(names.iter().any(|c| c == n), "{n} in {names:?}");
+    }
+    // Mean and interval by hand from the five replicates (run each seed as a plain sweep).
+    let aw: Vec<f64> = one
+        .seeds
+        .iter()
+        .map(|&s| {
+            let r = run_sweep(&small_spec(s), 1, None).unwrap();
+            r.cases[1].metrics.comfort.as_ref().unwrap().aw
+        })
+        .collect();
+    let mean = aw.iter().sum::<f64>() / 5.0;
+    let s = one.points[1].metric("aw_m_s2").unwrap();
+    assert!((s.mean - mean).abs() < 1e-15 * mean);
+    let sd = (aw.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / 4.0).sqrt();
+    // t(0.975, 4) = 2.776 (Student's table).
+    assert!((s.half_width() - 2.776 * sd / 5f64.sqrt()).abs() < 1e-3 * s.half_width());
+}
+
+#[test]
+fn replicates_are_refused_clearly() {
+    let spec = small_spec(1);
+    let err = |spec: &SweepSpec, n| {
+        run_replicates(spec, &Default::default(), n, 1, SweepControl::default())
+            .unwrap_err()
+            .to_string()
+    };
+    let e = err(&spec, 1);
+    assert!(
+        e.contains("replicates") && e.contains('1') && e.contains("2 to"),
+        "{e}"
+    );
+    let mut fixed = spec.clone();
+    fixed.road = RoadSource::Fixed(spec.road.build(None, None).unwrap());
+    let e = err(&fixed, 4);
+    assert!(
+        e.contains("measured") && e.contains("synthetic road"),
+        "{e}"
+    );
+    let mut seeded = spec.clone();
+    seeded.axes.push(Axis::parse("seed=1,2").unwrap());
+    let e = err(&seeded, 4);
+    assert!(e.contains("seed axis"), "{e}");
+}
+
+#[test]
+fn the_95_percent_interval_covers_the_long_run_mean_at_the_expected_rate() {
+    // Small study: the nominal bus, 4 s of the default road recipe (class A, band-passed, with
+    // its bump) at 80 km/h. The long-run value of a metric is its mean over 600 realisations
+    // (seeds from base 900 001, independent of the studies'); 40 studies of N = 8 realisations
+    // each (base seeds 1..=40) give 40 intervals of the front DLC, each of which should cover
+    // it with probability 0.95 (a little less, since the reference has its own error, about
+    // 1/8 of a half-width). Binomial(40, 0.94): mean 37.6, P(at most 33 covered) ≈ 0.6 %.
+    let nominal = |mut s: SweepSpec| {
+        s.axes = vec![Axis::parse("stiffness=0").unwrap()];
+        s
+    };
+    let reference = run_replicates(
+        &nominal(small_spec(900_001)),
+        &Default::default(),
+        600,
+        2,
+        SweepControl::default(),
+    )
+    .unwrap();
+    let truth = reference.points[0].metric("dlc_front").unwrap().mean;
+    let covered = (1..=40u64)
+        .filter(|&base| {
+            let r = run_replicates(
+                &nominal(small_spec(base)),
+                &Default::default(),
+                8,
+                2,
+                SweepControl::default(),
+            )
+            .unwrap();
+            let s = r.points[0].metric("dlc_front").unwrap();
+            s.ci95_lo <= truth && truth <= s.ci95_hi
+        })
+        .count();
+    assert!(covered >= 34, "{covered} of 40 intervals cover {truth}");
+    eprintln!("coverage: {covered} of 40 intervals cover the long-run DLC {truth}");
+}
