@@ -2,13 +2,14 @@
 
 use std::path::PathBuf;
 
+use busdyn_core::io::{self, read_column, write_err};
 use busdyn_core::metrics::comfort::ComfortMetrics;
 use busdyn_core::metrics::weighting::Weighting;
-use busdyn_core::signal_csv::read_column;
 use busdyn_core::{BusdynError, Result};
 use clap::Args;
 
-use crate::output::write_atomically;
+use crate::out::Out;
+use crate::parse::{Choice, Float};
 
 /// `busdyn metrics`.
 #[derive(Args, Debug)]
@@ -19,25 +20,20 @@ pub struct MetricsArgs {
     #[arg(long, default_value = "acc_driver_m_s2")]
     pub column: String,
     /// Sample rate, Hz (default: from a uniform `t_s` column).
-    #[arg(long, value_name = "HZ")]
+    #[arg(long, value_name = "HZ", value_parser = Float)]
     pub fs: Option<f64>,
-    /// Frequency weighting: Wk, Wd, Wc, We, Wf, Wj or Wb.
-    #[arg(long, default_value = "Wk")]
-    pub weighting: String,
+    /// Frequency weighting.
+    #[arg(long, default_value = "Wk", value_parser = Choice::<Weighting>::new(&Weighting::NAMES), ignore_case = true)]
+    pub weighting: Weighting,
     /// Write the metrics as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub metrics_json: Option<PathBuf>,
 }
 
 /// Run `busdyn metrics`.
-pub fn run(a: &MetricsArgs) -> Result<()> {
+pub fn run(a: &MetricsArgs, out: &mut Out) -> Result<()> {
     let source = a.file.display().to_string();
-    let text = std::fs::read_to_string(&a.file).map_err(|e| BusdynError::Io {
-        action: "read".into(),
-        file: source.clone(),
-        message: e.to_string(),
-    })?;
-    let w: Weighting = a.weighting.parse()?;
+    let text = io::read_text(&a.file)?;
     let col = read_column(&text, &source, &a.column)?;
     let fs = match (a.fs, col.fs_from_time_hz) {
         (Some(f), _) => f,
@@ -50,43 +46,55 @@ pub fn run(a: &MetricsArgs) -> Result<()> {
             ));
         }
     };
-    let m = ComfortMetrics::compute(&col.values, fs, w)?;
+    let m = ComfortMetrics::compute(&col.values, fs, a.weighting)?;
+    if let Some(path) = &a.metrics_json {
+        io::write_file(path, |w| {
+            serde_json::to_writer_pretty(&mut *w, &m).map_err(|e| write_err(path)(e.into()))?;
+            writeln!(w).map_err(write_err(path))
+        })?;
+    }
     let opt = |v: Option<f64>| v.map_or("n/a".to_string(), |x| format!("{x:.4}"));
-    println!(
+    writeln!(
+        out,
         "busdyn metrics: {} column `{}`, {} samples at {} Hz ({:.3} s), weighting {}",
         source, a.column, m.n_samples, fs, m.duration_s, m.weighting
-    );
-    println!("  unweighted r.m.s.        {:.4} m/s^2", m.rms_unweighted);
-    println!(
+    )?;
+    writeln!(
+        out,
+        "  unweighted r.m.s.        {:.4} m/s^2",
+        m.rms_unweighted
+    )?;
+    writeln!(
+        out,
         "  a_w (time domain)        {:.4} m/s^2  -> {}",
         m.aw, m.comfort_label
-    );
-    println!("  a_w (frequency domain)   {:.4} m/s^2", m.aw_freq);
-    println!(
+    )?;
+    writeln!(out, "  a_w (frequency domain)   {:.4} m/s^2", m.aw_freq)?;
+    writeln!(
+        out,
         "  VDV                      {:.4} m/s^1.75 (estimated 1.4 a_w T^1/4: {:.4})",
         m.vdv, m.evdv
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "  MTVV (1 s, linear/exp)   {:.4} / {:.4} m/s^2",
         m.mtvv, m.mtvv_exp
-    );
-    println!("  crest factor (weighted)  {}", opt(m.crest_factor));
-    println!(
+    )?;
+    writeln!(out, "  crest factor (weighted)  {}", opt(m.crest_factor))?;
+    writeln!(
+        out,
         "  basic method sufficient  {}",
         if m.basic_method_sufficient {
             "yes"
         } else {
             "no (see MTVV and VDV)"
         }
-    );
+    )?;
+    if let Some(w) = m.offset_warning() {
+        writeln!(out, "warning: {w}")?;
+    }
     if let Some(path) = &a.metrics_json {
-        write_atomically(
-            path,
-            serde_json::to_string_pretty(&m)
-                .expect("serialisable")
-                .as_bytes(),
-        )?;
-        println!("wrote metrics to {}", path.display());
+        writeln!(out, "wrote metrics to {}", path.display())?;
     }
     Ok(())
 }

@@ -1,21 +1,19 @@
 //! `busdyn sweep`: the paper's stiffness × damping study by default, any grid with `--vary`.
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use busdyn_core::assessment::RunMetrics;
-use busdyn_core::paper;
+use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
-    Axis, ColumnData, RoadSource, RoadSpec, SweepResult, SweepSpec, Target, ValueMode, paper_axes,
-    run_sweep,
+    Axis, ColumnData, PaperGrid, SweepControl, SweepMethod, SweepResult, SweepSpec, Target,
+    heat_maps, paper_axes, resolve_threads, run_nonlinear_sweep,
 };
-use busdyn_core::{BusdynError, Result};
+use busdyn_core::{Result, defaults, paper};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::output::write_atomically;
-use crate::road_args::RoadArgs;
-use crate::simulate_cmd::{ParamsArgs, RunArgs};
+use crate::args::{ParamsArgs, RoadArgs, RunArgs};
+use crate::out::Out;
+use crate::parse::{Choice, Int};
 
 /// `busdyn sweep`.
 #[derive(Args, Debug)]
@@ -27,13 +25,15 @@ pub struct SweepArgs {
     #[command(flatten)]
     pub run: RunArgs,
     /// Worker threads (default: all cores).
-    #[arg(long, short = 'j', value_name = "N")]
-    pub threads: Option<usize>,
+    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(i128::MIN, i128::MAX))]
+    pub threads: Option<i128>,
     /// Grid points per axis of the paper's study, from -50 % to +50 % (5: the paper's tables).
-    #[arg(long, value_name = "N", default_value_t = 5, conflicts_with = "vary")]
+    #[arg(long, value_name = "N", default_value_t = defaults::SWEEP_STEPS, conflicts_with = "vary",
+          value_parser = Int::<usize>::new(2, busdyn_core::sweep::MAX_PAPER_STEPS as i128))]
     pub steps: usize,
     /// A grid axis NAME=VALUES (repeatable; replaces the paper's study). NAME: stiffness, damping,
-    /// any parameter (c_fa, b_ra, ...), speed_kmh, seed, class. VALUES: -50,0,50 or -50:50:5
+    /// any parameter (c_fa, b_ra, ...), a nonlinear setting (rebound_ratio, front_bump_stop_gap_m, ...),
+    /// speed_kmh, seed, class. VALUES: -50,0,50 or -50:50:5
     /// (per cent by default; `scale:` factors, `abs:` SI values), class letters A,B,C.
     #[arg(long, value_name = "NAME=VALUES")]
     pub vary: Vec<String>,
@@ -43,29 +43,26 @@ pub struct SweepArgs {
     /// Write SVG and PNG heat maps of a_w, DLC and CF into this folder (2-axis grids).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// time: time-domain runs (every metric); spectral: the stationary response to the road's
+    /// ISO 8608 spectrum (a_w, DLC, r.m.s. values; no CF, MTVV, VDV), ~0.1 ms a case.
+    #[arg(long, default_value_t = SweepMethod::default(), value_parser = Choice::<SweepMethod>::new(&SweepMethod::NAMES))]
+    pub method: SweepMethod,
+    /// Run every grid point on N realisations of the synthetic road (seeds derived from the
+    /// road's seed) and report each metric's mean, std and 95 % confidence interval.
+    #[arg(long, value_name = "N",
+          value_parser = Int::<usize>::new(2, busdyn_core::sweep::MAX_REPLICATES as i128))]
+    pub replicates: Option<usize>,
 }
 
 /// Run `busdyn sweep`.
-pub fn run(a: &SweepArgs) -> Result<()> {
-    let threads = match a.threads {
-        Some(0) => return Err(BusdynError::invalid("--threads", 0, "at least 1")),
-        Some(n) => n,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-    };
-    let params = a.params.load()?;
-    a.road.check_applicable()?;
-    let road_label;
-    let road = if a.road.is_default() {
-        road_label = busdyn_core::road::DEFAULT_ROAD_LABEL.to_string();
-        RoadSource::Synthetic(RoadSpec::default_road())
-    } else {
-        let p = a.road.build()?;
-        road_label = p.describe();
-        match a.road.synthetic_spec()? {
-            Some(spec) => RoadSource::Synthetic(spec),
-            None => RoadSource::Fixed(p),
-        }
-    };
+pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
+    if a.method == SweepMethod::Spectral {
+        return crate::sweep_spectral::run(a, out);
+    }
+    let threads = resolve_threads(a.threads)?;
+    let vehicle = a.params.vehicle()?;
+    let road = a.road.build()?;
+    let road_label = road.describe();
     let axes = if a.vary.is_empty() {
         paper_axes(a.steps)?
     } else {
@@ -75,49 +72,61 @@ pub fn run(a: &SweepArgs) -> Result<()> {
             .collect::<Result<Vec<_>>>()?
     };
     if let Some(dir) = a.plot.as_ref().filter(|d| !d.is_dir()) {
-        std::fs::create_dir_all(dir).map_err(|e| BusdynError::Io {
-            action: "write".into(),
-            file: dir.display().to_string(),
-            message: e.to_string(),
-        })?;
+        std::fs::create_dir_all(dir).map_err(|e| io::io_error("write", dir, &e))?;
     }
     let spec = SweepSpec {
-        params,
-        road,
+        params: vehicle.params,
+        road: road.sweep_source(),
         run: a.run.config()?,
         axes,
     };
-    let total: usize = spec.axes.iter().map(Axis::len).product();
-    let bar = if std::io::stderr().is_terminal() && total > 1 {
-        let b = ProgressBar::new(total as u64);
-        b.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} cases {per_sec} eta {eta}")
-                .expect("valid template"),
+    if let Some(n) = a.replicates {
+        return crate::sweep_replicates::run(
+            &spec,
+            &vehicle.nonlinear,
+            n,
+            threads,
+            &road_label,
+            a,
+            out,
         );
-        Some(b)
-    } else {
-        None
-    };
+    }
+    let total: usize = spec.axes.iter().map(Axis::len).product();
+    let bar = crate::out::progress_bar(total, "cases", 1);
     let tick = || {
         if let Some(b) = &bar {
             b.inc(1);
         }
     };
     let started = std::time::Instant::now();
-    let result = run_sweep(&spec, threads, Some(&tick))?;
-    let secs = started.elapsed().as_secs_f64();
+    let result = run_nonlinear_sweep(
+        &spec,
+        &vehicle.nonlinear,
+        threads,
+        SweepControl {
+            progress: Some(&tick),
+            cancel: Some(crate::interrupt_flag()),
+        },
+    );
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    println!(
-        "busdyn sweep: {total} cases on {threads} thread(s) in {secs:.3} s ({:.0} runs/s)",
+    let result = result?;
+    let secs = started.elapsed().as_secs_f64();
+    writeln!(
+        out,
+        "busdyn sweep: {total} cases on {} thread(s) in {secs:.3} s ({:.0} runs/s)",
+        threads.min(total),
         total as f64 / secs
-    );
+    )?;
     let varies = |t: Target| spec.axes.iter().any(|a| a.target == t);
     if varies(Target::Seed) || varies(Target::Class) {
-        println!("road: {road_label}; rebuilt per case with the grid's seed/class");
+        writeln!(
+            out,
+            "road: {road_label}; rebuilt per case with the grid's seed/class"
+        )?;
     } else {
-        println!("road: {road_label}");
+        writeln!(out, "road: {road_label}")?;
     }
     let r = &spec.run;
     let speed = if varies(Target::Speed) {
@@ -125,126 +134,81 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     } else {
         format!("{} km/h", r.speed_kmh)
     };
-    println!(
+    writeln!(
+        out,
         "run: {speed}, {} s, dt {} s, solver {}",
-        r.duration_s, r.dt_s, r.solver.kind
-    );
-    println!();
-    match paper_grid(&result) {
-        Some(g) => print_paper_study(&g),
-        None => print_rows(&result),
-    }
+        r.duration_s,
+        r.dt_s,
+        r.solver
+            .kind
+            .resolve(!vehicle.is_linear() || varies_nonlinear(&spec.axes))
+    )?;
+    writeln!(out)?;
+    // Files before the long tables: a reader that stops early must not cost the files.
     if let Some(path) = &a.out {
-        write_atomically(
-            path,
-            &result_csv(&result, &format!("busdyn sweep: road: {road_label}")),
-        )?;
-        println!("\nwrote {} rows to {}", result.cases.len(), path.display());
+        let comment = format!("busdyn sweep: road: {road_label}");
+        io::write_file(path, |w| {
+            csv_out::write_table(w, &comment, &result.columns())
+        })?;
     }
     if let Some(dir) = &a.plot {
-        crate::sweep_plots::write(&result, dir)?;
+        crate::sweep_plots::write(&spec, &result, &road_label, dir, out)?;
+    }
+    match PaperGrid::of(&result) {
+        Some(g) => print_paper_study(out, &g)?,
+        None => print_rows(out, &result)?,
+    }
+    if let Some(path) = &a.out {
+        writeln!(
+            out,
+            "\nwrote {} rows to {}",
+            result.cases.len(),
+            path.display()
+        )?;
     }
     Ok(())
 }
 
-/// A 2-axis stiffness × damping per-cent grid (the paper's study, any resolution).
-pub struct PaperGrid<'a> {
-    /// The result.
-    pub result: &'a SweepResult,
-    /// Stiffness changes, %.
-    pub stiffness: &'a [f64],
-    /// Damping changes, %.
-    pub damping: &'a [f64],
+fn varies_nonlinear(axes: &[Axis]) -> bool {
+    axes.iter()
+        .any(|a| matches!(a.target, Target::Nonlinear(_)))
 }
 
-impl PaperGrid<'_> {
-    /// Value of `f` at stiffness index i and damping index j.
-    pub fn value(&self, i: usize, j: usize, f: fn(&RunMetrics) -> f64) -> f64 {
-        f(&self.result.at(&[i, j]).expect("in grid").metrics)
-    }
+fn comfort_text(m: &RunMetrics) -> (f64, String) {
+    m.comfort.as_ref().map_or((f64::NAN, "n/a".into()), |c| {
+        (c.aw, c.comfort_label.to_string())
+    })
 }
 
-/// The result as the paper's grid, if its axes are stiffness then damping in per cent.
-pub fn paper_grid(r: &SweepResult) -> Option<PaperGrid<'_>> {
-    match r.axes.as_slice() {
-        [s, d]
-            if s.name == "stiffness"
-                && d.name == "damping"
-                && s.mode == ValueMode::Percent
-                && d.mode == ValueMode::Percent =>
-        {
-            Some(PaperGrid {
-                result: r,
-                stiffness: &s.values,
-                damping: &d.values,
-            })
-        }
-        _ => None,
-    }
-}
-
-fn nominal_index(v: &[f64]) -> Option<usize> {
-    v.iter().position(|x| x.abs() < 1e-9)
-}
-
-/// One axis of the paper's grid varied at the other's nominal value (its one-at-a-time tables).
-struct Slice<'a> {
-    name: &'static str,
-    values: &'a [f64],
-    cases: Vec<&'a RunMetrics>,
-    /// Index of this slice in the paper's tables (0 stiffness, 1 damping).
-    paper: usize,
-}
-
-fn slices<'a>(g: &PaperGrid<'a>, i0: usize, j0: usize) -> [Slice<'a>; 2] {
-    let at = |i: usize, j: usize| &g.result.at(&[i, j]).expect("in grid").metrics;
-    [
-        Slice {
-            name: "stiffness",
-            values: g.stiffness,
-            cases: (0..g.stiffness.len()).map(|i| at(i, j0)).collect(),
-            paper: 0,
-        },
-        Slice {
-            name: "damping",
-            values: g.damping,
-            cases: (0..g.damping.len()).map(|j| at(i0, j)).collect(),
-            paper: 1,
-        },
-    ]
-}
-
-fn print_paper_study(g: &PaperGrid) {
-    let is_paper = g.stiffness == paper::STEPS_PCT && g.damping == paper::STEPS_PCT;
-    if let (Some(i0), Some(j0)) = (nominal_index(g.stiffness), nominal_index(g.damping)) {
-        let sl = slices(g, i0, j0);
+fn print_paper_study(out: &mut Out, g: &PaperGrid) -> Result<()> {
+    let is_paper = g.is_paper();
+    if let Some(sl) = g.slices() {
         let paper_head = |h: &'static str| if is_paper { h } else { "" };
-        println!(
+        writeln!(
+            out,
             "Table 4 - weighted r.m.s. driver vertical acceleration a_w (Wk) and ISO 2631-1 comfort"
-        );
+        )?;
         let table4 = [paper::TABLE4_AW_STIFFNESS, paper::TABLE4_AW_DAMPING];
         for s in &sl {
-            println!(
+            writeln!(
+                out,
                 "{:>10}  {:>9}  {:<26}{}",
                 s.name,
                 "a_w m/s2",
                 "comfort",
                 paper_head("  paper")
-            );
+            )?;
             for (k, (v, m)) in s.values.iter().zip(&s.cases).enumerate() {
                 let p = if is_paper {
-                    format!("  {:.3}", table4[s.paper][k])
+                    format!("  {:.3}", table4[s.paper_index][k])
                 } else {
                     String::new()
                 };
-                println!(
-                    "{v:>9.1}%  {:>9.3}  {:<26}{p}",
-                    m.comfort.aw,
-                    m.comfort.comfort_label.to_string()
-                );
+                let (aw, label) = comfort_text(m);
+                writeln!(out, "{v:>9.1}%  {aw:>9.3}  {label:<26}{p}")?;
             }
         }
-        println!();
+        writeln!(out)?;
         type Pair = fn(&RunMetrics) -> [f64; 2];
         // Published [stiffness, damping] slices, each [front, rear] over the five steps.
         type Published = [[[f64; 5]; 2]; 2];
@@ -266,72 +230,65 @@ fn print_paper_study(g: &PaperGrid) {
             ),
         ];
         for (title, f, published) in tables {
-            println!("{title}");
+            writeln!(out, "{title}")?;
             for s in &sl {
-                println!(
+                writeln!(
+                    out,
                     "{:>10}  {:>8}  {:>8}{}",
                     s.name,
                     "front",
                     "rear",
                     paper_head("  paper front  paper rear")
-                );
+                )?;
                 for (k, (v, m)) in s.values.iter().zip(&s.cases).enumerate() {
                     let [front, rear] = f(m);
-                    let pv = &published[s.paper];
+                    let pv = &published[s.paper_index];
                     let p = if is_paper {
                         format!("  {:>11.3}  {:>10.3}", pv[0][k], pv[1][k])
                     } else {
                         String::new()
                     };
-                    println!("{v:>9.1}%  {front:>8.4}  {rear:>8.4}{p}");
+                    writeln!(out, "{v:>9.1}%  {front:>8.4}  {rear:>8.4}{p}")?;
                 }
             }
-            println!();
+            writeln!(out)?;
         }
     }
-    type F = fn(&RunMetrics) -> f64;
-    let grids: [(&str, F, usize); 5] = [
-        ("Fig. 9 grid - a_w (m/s2)", |m| m.comfort.aw, 3),
-        ("Fig. 12a grid - DLC front", |m| m.front_axle_load.dlc, 4),
-        ("Fig. 12b grid - DLC rear", |m| m.rear_axle_load.dlc, 4),
-        (
-            "Fig. 13a grid - CF front",
-            |m| m.front_axle_load.crest_factor,
-            3,
-        ),
-        (
-            "Fig. 13b grid - CF rear",
-            |m| m.rear_axle_load.crest_factor,
-            3,
-        ),
-    ];
     if g.stiffness.len() > 11 || g.damping.len() > 11 {
-        println!(
+        writeln!(
+            out,
             "(full grids: {} x {} - see --out and --plot)",
             g.stiffness.len(),
             g.damping.len()
-        );
-        return;
+        )?;
+        return Ok(());
     }
-    for (title, f, prec) in grids {
-        println!("{title}: rows stiffness %, columns damping %");
-        print!("{:>8}", "");
+    for metric in heat_maps() {
+        let figure = metric.paper_figure.unwrap_or("grid");
+        writeln!(
+            out,
+            "{figure} grid - {}: rows stiffness %, columns damping %",
+            metric.axis_label
+        )?;
+        write!(out, "{:>8}", "")?;
         for d in g.damping {
-            print!("  {:>7.1}", d);
+            write!(out, "  {d:>7.1}")?;
         }
-        println!();
-        for (i, s) in g.stiffness.iter().enumerate() {
-            print!("{:>7.1}%", s);
-            for j in 0..g.damping.len() {
-                print!("  {:>7.prec$}", g.value(i, j, f));
+        writeln!(out)?;
+        let z = g.surface(metric.get);
+        for (s, row) in g.stiffness.iter().zip(&z) {
+            write!(out, "{s:>7.1}%")?;
+            for v in row {
+                write!(out, "  {v:>7.prec$}", prec = metric.decimals)?;
             }
-            println!();
+            writeln!(out)?;
         }
-        println!();
+        writeln!(out)?;
     }
+    Ok(())
 }
 
-fn print_rows(r: &SweepResult) {
+fn print_rows(out: &mut Out, r: &SweepResult) -> Result<()> {
     let cols = r.columns();
     let keep = |n: &str| {
         r.axes.iter().any(|a| a.column_name() == n)
@@ -344,9 +301,19 @@ fn print_rows(r: &SweepResult) {
                 "cf_rear",
             ]
             .contains(&n)
+            || busdyn_core::sweep::EVENT_COLUMNS_SHOWN.contains(&n)
     };
     let shown: Vec<&(String, ColumnData)> = cols.iter().filter(|(n, _)| keep(n)).collect();
-    // Text columns (comfort labels, classes) as wide as their longest entry.
+    print_row_table(out, &shown, r.cases.len())
+}
+
+/// The columns `shown` as a table of their first 200 rows (`n_rows` in all; the rest is in
+/// `--out`); text columns as wide as their longest entry.
+pub(crate) fn print_row_table(
+    out: &mut Out,
+    shown: &[&(String, ColumnData)],
+    n_rows: usize,
+) -> Result<()> {
     let width = |(n, c): &(String, ColumnData)| match c {
         ColumnData::Number(_) => 12.max(n.len()),
         ColumnData::Text(v) => v
@@ -356,41 +323,23 @@ fn print_rows(r: &SweepResult) {
             .max()
             .unwrap_or(0),
     };
-    for col in &shown {
-        print!("  {:>w$}", col.0, w = width(col));
+    for col in shown {
+        write!(out, "  {:>w$}", col.0, w = width(col))?;
     }
-    println!();
+    writeln!(out)?;
     let limit = 200;
-    for i in 0..r.cases.len().min(limit) {
-        for col in &shown {
+    for i in 0..n_rows.min(limit) {
+        for col in shown {
             let w = width(col);
             match &col.1 {
-                ColumnData::Number(v) => print!("  {:>w$.5}", v[i]),
-                ColumnData::Text(v) => print!("  {:>w$}", v[i]),
+                ColumnData::Number(v) => write!(out, "  {:>w$.5}", v[i])?,
+                ColumnData::Text(v) => write!(out, "  {:>w$}", v[i])?,
             }
         }
-        println!();
+        writeln!(out)?;
     }
-    if r.cases.len() > limit {
-        println!("... {} more rows (see --out)", r.cases.len() - limit);
+    if n_rows > limit {
+        writeln!(out, "... {} more rows (see --out)", n_rows - limit)?;
     }
-}
-
-/// Every case as CSV: one header with unit-bearing names, one row per case.
-pub fn result_csv(r: &SweepResult, comment: &str) -> Vec<u8> {
-    let cols = r.columns();
-    let mut w = csv::Writer::from_writer(crate::output::comment_line(comment));
-    w.write_record(cols.iter().map(|(n, _)| n.as_str()))
-        .expect("in-memory write");
-    for i in 0..r.cases.len() {
-        let row: Vec<String> = cols
-            .iter()
-            .map(|(_, c)| match c {
-                ColumnData::Number(v) => format!("{:e}", v[i]),
-                ColumnData::Text(v) => v[i].clone(),
-            })
-            .collect();
-        w.write_record(&row).expect("in-memory write");
-    }
-    w.into_inner().expect("in-memory buffer")
+    Ok(())
 }

@@ -85,7 +85,7 @@ fn bad_run_options_are_reported() {
     assert_fails(&["simulate", "--speed", "-5"], &["speed", "-5"]);
     assert_fails(
         &["simulate", "--solver", "euler"],
-        &["euler", "rk4, dopri5, exact"],
+        &["solver = euler", "rk4, dopri5, exact"],
     );
     assert_fails(&["simulate", "--dt", "0"], &["dt"]);
     assert_fails(
@@ -98,14 +98,17 @@ fn bad_run_options_are_reported() {
         &["road profile too short", "m long"],
     );
     assert_fails(&["simulate", "--class", "Q"], &["A, B, C"]);
-    assert_fails(&["simulate", "--bandpass", "3"], &["SHORT,LONG"]);
+    assert_fails(
+        &["simulate", "--bandpass", "3"],
+        &["--bandpass", "SHORT,LONG"],
+    );
     assert_fails(
         &["simulate", "--length", "nan"],
-        &["--length", "--class or --gd-n0"],
+        &["length", "only together with a synthetic road"],
     );
     assert_fails(
         &["simulate", "--bump-at", "60"],
-        &["--bump-at", "--bump-height"],
+        &["bump position", "bump height"],
     );
     assert_fails(
         &["simulate", "--front-start", "0"],
@@ -142,13 +145,31 @@ fn a_failed_run_leaves_an_existing_output_untouched() {
 }
 
 #[test]
-fn time_histories_are_written_even_when_a_metric_cannot_be_computed() {
-    // 200 Hz is below the Wk filter's 250 Hz minimum: the run is fine, its comfort metric not.
+fn a_run_whose_comfort_cannot_be_computed_keeps_everything_else() {
+    // 200 Hz is below the Wk filter's 250 Hz minimum: the run and its road load are fine, its
+    // comfort metrics cannot be computed. The histories and road-load figures are written, the
+    // command succeeds with a warning naming what was skipped, and the JSON marks it null.
     let out = tmp("coarse.csv");
-    let o = busdyn(&["simulate", "--dt", "0.005", "--out", out.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("250 Hz"), "{}", stderr(&o));
+    let json = tmp("coarse.json");
+    let o = busdyn(&[
+        "simulate",
+        "--dt",
+        "0.005",
+        "--out",
+        out.to_str().unwrap(),
+        "--metrics-json",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let s = stdout(&o);
+    assert!(s.contains("warning: skipped: ISO 2631-1 comfort"), "{s}");
+    assert!(s.contains("250 Hz"), "{s}");
+    assert!(s.contains("DLC = std(Z)/Z_st"), "{s}");
     assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 1403);
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(j["metrics"]["comfort"].is_null(), "{j}");
+    assert!(j["metrics"]["front_axle_load"]["dlc"].as_f64().unwrap() > 0.0);
     // A run shorter than the wheelbase delay has no spatial damage factor, and says so.
     let o = busdyn(&["simulate", "--speed", "10", "--duration", "2"]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -164,6 +185,7 @@ fn road_subcommand_writes_a_profile_that_simulate_reads_back() {
     let road = tmp("classB.csv");
     let o = busdyn(&[
         "road",
+        "generate",
         "--class",
         "B",
         "--seed",
@@ -251,10 +273,13 @@ fn sweep_results_do_not_depend_on_the_thread_count() {
 
 #[test]
 fn bad_sweeps_are_reported() {
-    assert_fails(&["sweep", "--threads", "0"], &["--threads", "at least 1"]);
+    assert_fails(
+        &["sweep", "--threads", "0"],
+        &["threads = 0", "from 1 to 1024"],
+    );
     assert_fails(
         &["sweep", "--threads", "30000", "--steps", "2"],
-        &["threads", "1 to 1024"],
+        &["threads", "from 1 to 1024"],
     );
     assert_fails(
         &[
@@ -266,7 +291,10 @@ fn bad_sweeps_are_reported() {
         ],
         &["change different things"],
     );
-    assert_fails(&["sweep", "--seed", "5"], &["--seed", "--class or --gd-n0"]);
+    assert_fails(
+        &["sweep", "--seed", "5"],
+        &["seed", "only together with a synthetic road"],
+    );
     assert_fails(
         &["sweep", "--vary", "stifness=-50,50"],
         &["stifness", "stiffness", "c_fa", "speed_kmh"],
@@ -280,7 +308,7 @@ fn bad_sweeps_are_reported() {
         &["sweep", "--vary", "b_fa=abs:-1,1"],
         &["b_fa", "zero or a positive"],
     );
-    assert_fails(&["sweep", "--steps", "1"], &["--steps", "at least 2"]);
+    assert_fails(&["sweep", "--steps", "1"], &["--steps", "from 2 to 1000"]);
 }
 
 #[test]

@@ -1,0 +1,149 @@
+//! `busdyn sweep --method spectral`: the same grid as `busdyn sweep`, each case by the spectral
+//! route (core `sweep::run_spectral_sweep`); prints a_w and DLC over a stiffness x damping grid
+//! (or the rows), writes every case with `--out`. CF, MTVV and VDV are absent and the output
+//! says so.
+
+use busdyn_core::io::{self, csv_out};
+use busdyn_core::sweep::{
+    Axis, ColumnData, SPECTRAL_METRICS, SpectralSweepResult, SweepControl, SweepSpec, Target,
+    paper_axes, resolve_threads, run_spectral_sweep,
+};
+use busdyn_core::{BusdynError, Result};
+
+use crate::out::Out;
+use crate::sweep_cmd::SweepArgs;
+
+/// Run `busdyn sweep --method spectral`.
+pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
+    if let Some(n) = a.replicates {
+        return Err(BusdynError::invalid(
+            "--replicates with --method spectral",
+            n.to_string(),
+            "no --replicates (the spectral response is the ensemble mean itself, not a sample)",
+        ));
+    }
+    if a.plot.is_some() {
+        return Err(BusdynError::invalid(
+            "--plot with --method spectral",
+            "given",
+            "no --plot (heat maps are drawn for the time-domain sweep; write --out and plot the CSV)",
+        ));
+    }
+    let threads = resolve_threads(a.threads)?;
+    let params = a.params.load()?;
+    let road = a.road.build()?;
+    let axes = if a.vary.is_empty() {
+        paper_axes(a.steps)?
+    } else {
+        a.vary
+            .iter()
+            .map(|s| Axis::parse(s))
+            .collect::<Result<Vec<_>>>()?
+    };
+    let spec = SweepSpec {
+        params,
+        road: road.sweep_source(),
+        run: a.run.config()?,
+        axes,
+    };
+    let total: usize = spec.axes.iter().map(Axis::len).product();
+    let bar = crate::out::progress_bar(total, "cases", 1000);
+    let tick = || {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    };
+    let started = std::time::Instant::now();
+    let result = run_spectral_sweep(
+        &spec,
+        threads,
+        SweepControl {
+            progress: Some(&tick),
+            cancel: Some(crate::interrupt_flag()),
+        },
+    );
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let r = result?;
+    let secs = started.elapsed().as_secs_f64();
+    writeln!(
+        out,
+        "busdyn sweep --method spectral: {total} cases on {} thread(s) in {secs:.3} s ({:.0} cases/s)",
+        threads.min(total),
+        total as f64 / secs
+    )?;
+    writeln!(out, "road: {} (bump, if any, left out)", r.road.describe())?;
+    let speed = if spec.axes.iter().any(|a| a.target == Target::Speed) {
+        "speed from the grid".to_string()
+    } else {
+        format!("{} km/h", spec.run.speed_kmh)
+    };
+    writeln!(out, "run: {speed}; stationary response, no time history")?;
+    writeln!(out, "absent: {} ({})", r.absent_columns.join(", "), r.note)?;
+    writeln!(out)?;
+    if let Some(path) = &a.out {
+        let comment = format!(
+            "busdyn sweep --method spectral: road: {}; absent (time domain only): {}",
+            r.road.describe(),
+            r.absent_columns.join(" ")
+        );
+        io::write_file(path, |w| csv_out::write_table(w, &comment, &r.columns()))?;
+    }
+    print_grid_or_rows(out, &r)?;
+    if let Some(path) = &a.out {
+        writeln!(out, "\nwrote {} rows to {}", r.cases.len(), path.display())?;
+    }
+    Ok(())
+}
+
+fn print_grid_or_rows(out: &mut Out, r: &SpectralSweepResult) -> Result<()> {
+    let two_numeric = r.axes.len() == 2 && r.axes.iter().all(|a| a.numbers().is_some());
+    if two_numeric && r.axes[0].len() <= 11 && r.axes[1].len() <= 11 {
+        let (x, y) = (&r.axes[0], &r.axes[1]);
+        for col in ["aw_m_s2", "dlc_front", "dlc_rear"] {
+            let m = SPECTRAL_METRICS
+                .iter()
+                .find(|m| m.column == col)
+                .expect("known column");
+            writeln!(
+                out,
+                "{}: rows {}, columns {}",
+                m.axis_label,
+                x.column_name(),
+                y.column_name()
+            )?;
+            write!(out, "{:>9}", "")?;
+            for j in 0..y.len() {
+                write!(out, "  {:>8}", y.value_label(j))?;
+            }
+            writeln!(out)?;
+            for i in 0..x.len() {
+                write!(out, "{:>9}", x.value_label(i))?;
+                for j in 0..y.len() {
+                    let c = r.at(&[i, j]).expect("in grid");
+                    write!(out, "  {:>8.prec$}", (m.get)(&c.result), prec = m.decimals)?;
+                }
+                writeln!(out)?;
+            }
+            writeln!(out)?;
+        }
+        return Ok(());
+    }
+    if two_numeric {
+        writeln!(
+            out,
+            "(full grid {} x {} - see --out)",
+            r.axes[0].len(),
+            r.axes[1].len()
+        )?;
+        return Ok(());
+    }
+    let cols = r.columns();
+    let keep = |n: &str| {
+        r.axes.iter().any(|a| a.column_name() == n)
+            || ["aw_m_s2", "comfort", "dlc_front", "dlc_rear"].contains(&n)
+    };
+    let shown: Vec<&(String, ColumnData)> = cols.iter().filter(|(n, _)| keep(n)).collect();
+    crate::sweep_cmd::print_row_table(out, &shown, r.cases.len())
+}

@@ -1,0 +1,374 @@
+//! The command line against a hostile world: readers that stop early, full devices, endless
+//! inputs, requests larger than the machine, Ctrl-C, outputs that collide or are symlinks, and
+//! values that are too long or of the wrong form. Each class is fixed at its root; these tests
+//! hold the examples that exposed it and more of the same kind.
+
+use std::io::Read;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_busdyn"))
+}
+
+fn busdyn(args: &[&str]) -> Output {
+    bin().args(args).output().expect("run busdyn")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn tmpdir() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
+}
+
+/// Run `args` with standard output a pipe whose reader takes `keep` bytes and then goes away.
+fn with_early_reader(args: &[&str], keep: usize) -> Output {
+    let mut child = bin()
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let mut buf = vec![0u8; keep];
+    if keep > 0 {
+        let _ = stdout.read_exact(&mut buf);
+    }
+    drop(stdout);
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn a_reader_that_stops_early_ends_the_command_quietly() {
+    // `busdyn road generate | head -1` and the like, for every command that prints.
+    for args in [
+        vec!["road", "generate"],
+        vec!["road", "generate", "--class", "C", "--length", "2000"],
+        vec!["road", "info", "--segment", "10"],
+        vec!["road", "psd"],
+        vec!["simulate"],
+        vec!["sweep", "--threads", "2", "--steps", "3"],
+        vec!["params"],
+        vec!["--help"],
+        vec!["sweep", "--help"],
+    ] {
+        for keep in [0, 20] {
+            let o = with_early_reader(&args, keep);
+            let err = text(&o.stderr);
+            assert!(!err.contains("panicked"), "{args:?}: {err}");
+            assert!(!err.contains("Broken pipe"), "{args:?}: {err}");
+            assert_eq!(o.status.code(), Some(0), "{args:?}: {err}");
+        }
+    }
+}
+
+#[test]
+fn files_asked_for_are_written_although_the_reader_went_away() {
+    let d = tmpdir();
+    let g = d.path().join("g.csv");
+    let plots = d.path().join("plots");
+    let o = with_early_reader(
+        &[
+            "sweep",
+            "--threads",
+            "2",
+            "--steps",
+            "3",
+            "--out",
+            g.to_str().unwrap(),
+            "--plot",
+            plots.to_str().unwrap(),
+        ],
+        0,
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert_eq!(std::fs::read_to_string(&g).unwrap().lines().count(), 11);
+    assert!(plots.join("aw.svg").is_file());
+    let (out, json, psd) = (
+        d.path().join("s.csv"),
+        d.path().join("s.json"),
+        d.path().join("p.csv"),
+    );
+    let o = with_early_reader(
+        &[
+            "simulate",
+            "--out",
+            out.to_str().unwrap(),
+            "--metrics-json",
+            json.to_str().unwrap(),
+            "--psd",
+            psd.to_str().unwrap(),
+        ],
+        10,
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    for f in [&out, &json, &psd] {
+        assert!(std::fs::metadata(f).unwrap().len() > 100, "{}", f.display());
+    }
+    let r = d.path().join("r.csv");
+    let o = with_early_reader(&["road", "generate", "--out", r.to_str().unwrap()], 0);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(r.is_file());
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn a_full_device_is_a_clean_error() {
+    let full = || {
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap()
+    };
+    for args in [vec!["road", "generate"], vec!["params"], vec!["simulate"]] {
+        let o = bin().args(&args).stdout(full()).output().unwrap();
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("standard output"), "{args:?}: {err}");
+        assert!(err.contains("No space left"), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+    for flag in ["--out", "--psd", "--metrics-json"] {
+        let o = busdyn(&["simulate", flag, "/dev/full"]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flag}: {err}");
+        assert!(
+            err.contains("/dev/full") && err.contains("No space left"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn requests_beyond_the_machine_are_refused_before_allocating() {
+    // 2·10^8 samples of 46 columns is 74 GB: refused with the limit and another way to do it.
+    let o = busdyn(&["simulate", "--dt", "1e-8", "--duration", "1.99"]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("time histories") && err.contains("GB needed"),
+        "{err}"
+    );
+    assert!(err.contains("a sweep"), "{err}");
+    // Hours of RK4 substeps.
+    let o = busdyn(&["simulate", "--solver", "rk4", "--substeps", "4000000000"]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("RK4 steps"), "{err}");
+    // Grids too large: per axis, and in all.
+    for args in [
+        vec!["sweep", "--steps", "100000000000"],
+        vec!["sweep", "--steps", "1001"],
+        vec![
+            "sweep",
+            "--vary",
+            "stiffness=-50:50:100000",
+            "--vary",
+            "damping=-50:50:100000",
+        ],
+    ] {
+        let start = Instant::now();
+        let o = busdyn(&args);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            !err.contains("panicked") && !err.contains("memory allocation"),
+            "{err}"
+        );
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "{args:?} took too long"
+        );
+    }
+}
+
+#[test]
+fn endless_and_special_inputs_are_refused() {
+    for (args, needle) in [
+        (
+            vec!["simulate", "--road", "/dev/zero"],
+            "not a regular file",
+        ),
+        (
+            vec!["simulate", "--params", "/dev/urandom"],
+            "not a regular file",
+        ),
+        (vec!["metrics", "/dev/zero"], "not a regular file"),
+        (vec!["simulate", "--road", "/tmp"], "is a folder"),
+    ] {
+        let o = busdyn(&args);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn writes_go_through_symlinks_keep_permissions_and_refuse_collisions() {
+    use std::os::unix::fs::PermissionsExt;
+    let d = tmpdir();
+    let real = d.path().join("real.csv");
+    std::fs::write(&real, "old").unwrap();
+    std::fs::set_permissions(&real, std::fs::Permissions::from_mode(0o600)).unwrap();
+    let link = d.path().join("link.csv");
+    std::os::unix::fs::symlink(&real, &link).unwrap();
+    let o = busdyn(&["road", "generate", "--out", link.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert!(
+        std::fs::read_to_string(&real)
+            .unwrap()
+            .contains("distance_m")
+    );
+    assert_eq!(
+        std::fs::metadata(&real).unwrap().permissions().mode() & 0o777,
+        0o600
+    );
+    // Character devices are written into, not replaced.
+    let o = busdyn(&["simulate", "--out", "/dev/null", "--psd", "/dev/null"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // Two outputs on one file would lose the first.
+    let a = d.path().join("a.csv");
+    let o = busdyn(&[
+        "simulate",
+        "--out",
+        a.to_str().unwrap(),
+        "--psd",
+        d.path().join(".").join("a.csv").to_str().unwrap(),
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--out and --psd"), "{err}");
+    assert!(!a.exists());
+    // And no temporary file is ever left behind.
+    let o = busdyn(&["simulate", "--speed", "500", "--out", a.to_str().unwrap()]);
+    assert!(!o.status.success());
+    let names: Vec<String> = std::fs::read_dir(d.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(names.iter().all(|n| !n.contains("busdyn-tmp")), "{names:?}");
+}
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_a_sweep_cleanly() {
+    let d = tmpdir();
+    let out = d.path().join("big.csv");
+    let child = bin()
+        .args([
+            "sweep",
+            "--threads",
+            "2",
+            "--steps",
+            "300",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    let started = Instant::now();
+    let ok = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success();
+    assert!(ok);
+    let o = child.wait_with_output().unwrap();
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    assert!(started.elapsed() < Duration::from_secs(10), "slow to stop");
+    assert!(!out.exists(), "a partial result must not be written");
+    let left: Vec<PathBuf> = std::fs::read_dir(d.path())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+}
+
+#[test]
+fn values_reach_busdyns_own_checks_and_are_quoted_short() {
+    let d = tmpdir();
+    let rec = d.path().join("rec.csv");
+    std::fs::write(&rec, "a\n1\n2\n3\n").unwrap();
+    let r = rec.to_str().unwrap();
+    let huge = "9".repeat(300);
+    let blob = "x".repeat(100_000); // near the largest single argument Linux passes
+    for (args, needles) in [
+        // A negative number after a flag is a value, checked by busdyn.
+        (
+            vec!["metrics", r, "--column", "a", "--fs", "-5"],
+            vec!["fs", "-5"],
+        ),
+        (
+            vec!["simulate", "--speed", "-80"],
+            vec!["speed (km/h) = -80"],
+        ),
+        (vec!["simulate", "--bump-height", "-0.05"], vec![]),
+        // Long numbers in scientific notation, never their 300 digits.
+        (vec!["simulate", "--speed", &huge], vec!["1e300"]),
+        (
+            vec!["simulate", "--class", "A", "--seed", &huge],
+            vec!["--seed", "1e300", "9007199254740991"],
+        ),
+        (
+            vec!["sweep", "--threads", &huge],
+            vec!["--threads", "1e300"],
+        ),
+        (
+            vec!["sweep", "--steps", "18446744073709551615"],
+            vec!["1.8446744073709552e19"],
+        ),
+        // A megabyte of text is quoted by its first characters.
+        (
+            vec!["simulate", "--solver", &blob],
+            vec!["solver", "characters", "rk4"],
+        ),
+        (
+            vec!["sweep", "--vary", &format!("stiffness={blob}")],
+            vec!["per cent changes"],
+        ),
+    ] {
+        let o = busdyn(&args);
+        let err = text(&o.stderr);
+        if needles.is_empty() {
+            assert!(o.status.success(), "{err}");
+            continue;
+        }
+        assert_eq!(o.status.code(), Some(2), "{:?}: {err}", &args[..2]);
+        for n in needles {
+            assert!(err.contains(n), "{:?}: '{n}' not in {err}", &args[..2]);
+        }
+        assert!(!err.contains(&"9".repeat(40)), "{err}");
+        assert!(err.len() < 1000, "{} bytes of message", err.len());
+    }
+}
+
+#[test]
+fn vary_errors_say_what_form_the_axis_takes() {
+    for (spec, form) in [
+        ("stiffness=soft", "per cent changes"),
+        ("speed_kmh=fast", "speeds in km/h"),
+        ("seed=-1", "whole-number seeds"),
+        ("class=A,Z", "class letters"),
+        ("c_fa=abs:", "SI values"),
+    ] {
+        let o = busdyn(&["sweep", "--vary", spec]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{spec}: {err}");
+        assert!(err.contains(form), "{spec}: {err}");
+    }
+}
