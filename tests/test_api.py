@@ -257,9 +257,10 @@ def test_metrics_and_warnings_of_a_run() -> None:
     run = busdyn.simulate()
     m = run.metrics()
     assert list(m) == [
-        "comfort", "driver_acceleration", "front_axle_acceleration", "rear_axle_acceleration",
+        "comfort", "skipped", "driver_acceleration", "front_axle_acceleration",
+        "rear_axle_acceleration",
         "front_axle_load", "rear_axle_load", "spatial_damage_95", "seat_contact_min_n",
-        "seat_contact_loss_fraction",
+        "seat_contact_loss_fraction", "dissipation", "events",
     ]  # fmt: skip
     assert m == run.metrics()  # cached, same values
     assert m["comfort"]["weighting"] == "Wk" and m["comfort"]["n_samples"] == 7001

@@ -18,10 +18,9 @@ def signal_1s() -> np.ndarray:
     return np.sin(2 * np.pi * 3.0 * t)
 
 
-def test_busdyn_error_is_a_value_error_from_the_extension() -> None:
+def test_busdyn_error_is_a_value_error() -> None:
     assert issubclass(busdyn.BusdynError, ValueError)
     assert busdyn.BusdynError.__module__ == "busdyn"
-    assert busdyn.BusdynError is busdyn._core.BusdynError
     with pytest.raises(ValueError):
         busdyn.simulate(speed_kmh=-1.0)
 
@@ -124,7 +123,7 @@ def test_road_file_errors(tmp_path: Any) -> None:
 
 def test_run_errors() -> None:
     with pytest.raises(
-        busdyn.BusdynError, match="invalid solver = euler: one of rk4, dopri5, exact"
+        busdyn.BusdynError, match="invalid solver = euler: one of auto .*, rk4, dopri5, exact"
     ):
         busdyn.simulate(solver="euler")
     with pytest.raises(busdyn.BusdynError, match="initial state = hot: zero or equilibrium"):
@@ -206,4 +205,4 @@ def test_sweep_errors() -> None:
     with pytest.raises(busdyn.BusdynError, match="road profile too short"):
         busdyn.sweep("damping=0", road=busdyn.Road.from_arrays([0.0, 30.0], [0.0, 0.0]))
     with pytest.raises(busdyn.BusdynError, match="vary"):
-        busdyn.sweep(42)  # type: ignore[arg-type]
+        busdyn.sweep(42)  # type: ignore[call-overload]

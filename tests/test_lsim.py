@@ -14,7 +14,8 @@ from scipy import signal
 
 import busdyn
 
-# DESIGN.md section 2 reference values for IK-301.
+# IK-301 reference values (docs/model.md, "Natural frequencies and eigenvalues"), computed from
+# the paper's equations (1)-(6) independently of busdyn.
 NATURAL_HZ = [1.008, 1.080, 1.287, 5.218, 8.946, 9.490]
 EIGENVALUES = [
     -86.72,

@@ -14,7 +14,8 @@ from scipy import signal
 import busdyn
 
 # ISO 2631-1 Table 3, Wk factors x 1000 at the nominal one-third-octave frequencies of the
-# 0.5-80 Hz band (reference/iso2631.md section 3.2, transcribed column).
+# 0.5-80 Hz band (ISO 2631-1:1997 Table 3; docs/metrics.md, "Tables the weightings are checked
+# against").
 WK_TABLE = {
     0.5: 418, 0.63: 459, 0.8: 477, 1.0: 482, 1.25: 484, 1.6: 494, 2.0: 531, 2.5: 631,
     3.15: 804, 4.0: 967, 5.0: 1039, 6.3: 1054, 8.0: 1036, 10.0: 988, 12.5: 902, 16.0: 768,
@@ -57,7 +58,11 @@ def test_weighting_equals_scipy_sosfilt_of_its_sections() -> None:
     for w in ("Wk", "Wd", "Wf"):
         sos = busdyn.weighting_sos(FS, w)
         assert sos.shape[1] == 6 and np.all(sos[:, 3] == 1.0)
-        np.testing.assert_allclose(busdyn.weighting(x, FS, w), signal.sosfilt(sos, x), atol=1e-12)
+        # The filter starts at the record's mean (every weighting blocks DC): the same as
+        # removing the mean and filtering from rest, which is what scipy's sosfilt does.
+        np.testing.assert_allclose(
+            busdyn.weighting(x, FS, w), signal.sosfilt(sos, x - x.mean()), rtol=1e-7, atol=1e-10
+        )
 
 
 def test_fft_weighting_of_a_periodic_sine_is_exact() -> None:

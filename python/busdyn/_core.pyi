@@ -1,27 +1,28 @@
 """Type stubs of the extension module ``busdyn._core`` (the Rust engine's Python bindings).
 
-This file is the typed contract of busdyn's public API; ``tests/test_stubs.py`` checks that every
-name here exists at run time (and the reverse) and that the signatures match.
+The public API is the ``busdyn`` package, which wraps this module and supplies the keyword
+defaults from ``DEFAULTS``. ``mypy.stubtest`` checks this file against the built module.
 """
 
 import os
 from collections.abc import Iterator, Mapping, Sequence
-from typing import Any, overload
+from typing import Any, final, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 __version__: str
+DEFAULTS: dict[str, Any]
 DEFAULT_ROAD_LABEL: str
+FILTER_KINDS: list[str]
+MEASURED_QUANTITIES: list[str]
 SOLVERS: list[str]
 WEIGHTINGS: list[str]
 
 _Path = str | os.PathLike[str]
 _FloatArray = NDArray[np.float64]
 
-class BusdynError(ValueError):
-    """Every error of busdyn, with the core's message."""
-
+@final
 class Params:
     """Vehicle parameters of the 6-DoF in-plane bus model (paper Table 1), SI units.
 
@@ -50,7 +51,7 @@ class Params:
     b_ft: float
     c_rt: float
     b_rt: float
-    def __init__(self, **values: float) -> None: ...
+    def __new__(cls, **values: float) -> Params: ...
     @staticmethod
     def ik301() -> Params: ...
     @staticmethod
@@ -79,45 +80,64 @@ class Params:
     def keys(self) -> list[str]: ...
     @property
     def wheelbase(self) -> float: ...
-    def __getitem__(self, name: str) -> float: ...
-    def __setitem__(self, name: str, value: float) -> None: ...
-    def __contains__(self, name: object) -> bool: ...
+    def __getitem__(self, key: str, /) -> float: ...
+    def __setitem__(self, key: str, value: float, /) -> None: ...
+    def __contains__(self, key: object, /) -> bool: ...
+    def __copy__(self) -> Params: ...
+    def __deepcopy__(self, memo: Any, /) -> Params: ...
     def __iter__(self) -> Iterator[str]: ...
     def __len__(self) -> int: ...
 
+@final
 class Road:
-    """A longitudinal road profile (one track, or two whose average drives the model)."""
+    """A longitudinal road profile (the core side of ``busdyn.Road``)."""
 
     @staticmethod
     def default() -> Road: ...
     @staticmethod
     def from_csv(path: _Path) -> Road: ...
     @staticmethod
-    def from_csv_string(text: str, source: str = "<string>") -> Road: ...
+    def from_csv_string(text: str, source: str) -> Road: ...
+    @staticmethod
+    def from_file(path: _Path) -> Road: ...
+    @staticmethod
+    def from_text(text: str, source: str) -> Road: ...
     @staticmethod
     def from_arrays(
-        distance: ArrayLike,
-        elevation: ArrayLike,
-        right: ArrayLike | None = None,
-        source: str = "arrays",
+        distance: ArrayLike, elevation: ArrayLike, right: ArrayLike | None, source: str
     ) -> Road: ...
     @staticmethod
     def iso8608(
-        road_class: str | None = None,
-        *,
-        gd_n0: float | None = None,
-        waviness: float = 2.0,
-        seed: int = 1,
-        length: float = 250.0,
-        spacing: float = 0.05,
-        n_min: float = 0.011,
-        n_max: float | None = None,
+        road_class: str | None,
+        gd_n0: float | None,
+        waviness: float,
+        seed: int,
+        length: float,
+        spacing: float,
+        n_min: float,
+        n_max: float | None,
+        tracks: int,
+        track_width: float | None,
     ) -> Road: ...
-    def with_bump(self, height: float, length: float = 8.0, center: float = 80.0) -> Road: ...
-    def bandpass(self, short: float = 0.74, long: float = 44.44) -> Road: ...
+    def with_bump(self, height: float, length: float, center: float) -> Road: ...
+    def bandpass(self, short: float, long: float) -> Road: ...
+    def filter(
+        self,
+        kind: str,
+        short: float | None,
+        long: float | None,
+        order: int | None,
+        contact_length: float | None,
+    ) -> Road: ...
+    def info(self, segment_m: float | None) -> dict[str, Any]: ...
+    def iri(self, segment_m: float | None) -> dict[str, Any]: ...
+    def psd(self) -> dict[str, Any]: ...
+    def classify(self) -> dict[str, Any]: ...
+    def to_erd_string(self, title: str) -> str: ...
+    def to_erd(self, path: _Path, title: str) -> None: ...
     def elevation_at(self, x: float) -> float: ...
-    def to_csv_string(self, comment: str = "") -> str: ...
-    def to_csv(self, path: _Path, comment: str = "") -> None: ...
+    def to_csv_string(self, comment: str) -> str: ...
+    def to_csv(self, path: _Path, comment: str) -> None: ...
     @property
     def distance(self) -> _FloatArray: ...
     @property
@@ -141,11 +161,13 @@ class Road:
     @property
     def span(self) -> tuple[float, float]: ...
     def __len__(self) -> int: ...
+    def __eq__(self, value: object, /) -> bool: ...
 
+@final
 class Model:
     """The assembled linear model: dx/dt = A x + B0 u + B1 du/dt, x = [q, dq/dt]."""
 
-    def __init__(self, params: Params | Mapping[str, float] | None = None) -> None: ...
+    def __new__(cls, params: Params | Mapping[str, float] | None = None) -> Model: ...
     @property
     def params(self) -> Params: ...
     @property
@@ -172,6 +194,7 @@ class Model:
     def eigenvalues(self) -> NDArray[np.complex128]: ...
     def static_deflection(self, front: float, rear: float) -> _FloatArray: ...
 
+@final
 class Simulation:
     """One run: every time history by CSV column name, the model, settings and metrics."""
 
@@ -223,43 +246,137 @@ class Simulation:
     def solver_stats(self) -> dict[str, int]: ...
     @property
     def road_description(self) -> str: ...
-    def __getitem__(self, name: str) -> _FloatArray: ...
-    def __contains__(self, name: object) -> bool: ...
+    def __getitem__(self, key: str, /) -> _FloatArray: ...
+    def __contains__(self, key: object, /) -> bool: ...
     def __iter__(self) -> Iterator[str]: ...
     def __len__(self) -> int: ...
+    def nonlinear_summary(self) -> dict[str, Any] | None: ...
 
 def simulate(
-    params: Params | Mapping[str, float] | None = None,
-    road: Road | None = None,
-    speed_kmh: float = 80.0,
-    duration: float = 7.0,
-    dt: float = 0.001,
-    solver: str = "exact",
-    initial: str = "zero",
-    *,
-    substeps: int = 1,
-    rtol: float = 1e-08,
-    atol: float = 1e-10,
-    front_start: float | None = None,
+    params: Params | Mapping[str, float] | None,
+    road: Road | None,
+    speed_kmh: float,
+    duration: float,
+    dt: float,
+    solver: str,
+    initial: str,
+    substeps: int,
+    rtol: float,
+    atol: float,
+    front_start: float | None,
+    nonlinear: Mapping[str, Any] | None = None,
 ) -> Simulation: ...
 def sweep(
-    vary: str | Sequence[str] | Mapping[str, str | Sequence[float | str]] | None = None,
-    params: Params | Mapping[str, float] | None = None,
-    road: Road | None = None,
-    speed_kmh: float = 80.0,
-    duration: float = 7.0,
-    dt: float = 0.001,
-    solver: str = "exact",
-    initial: str = "zero",
-    *,
-    steps: int | None = None,
-    threads: int | None = None,
-    substeps: int = 1,
-    rtol: float = 1e-08,
-    atol: float = 1e-10,
-    front_start: float | None = None,
+    vary: str | Sequence[str] | Mapping[str, str | Sequence[float | str]] | None,
+    params: Params | Mapping[str, float] | None,
+    road: Road | None,
+    speed_kmh: float,
+    duration: float,
+    dt: float,
+    solver: str,
+    initial: str,
+    steps: int | None,
+    threads: int | None,
+    substeps: int,
+    rtol: float,
+    atol: float,
+    front_start: float | None,
+    nonlinear: Mapping[str, Any] | None = None,
+    replicates: int | None = None,
+    cases: tuple[int, int] | None = None,
 ) -> dict[str, NDArray[Any]]: ...
 def sweep_axis_names() -> list[str]: ...
+def report(
+    path: str,
+    command: str,
+    vary: str | Sequence[str] | Mapping[str, str | Sequence[float | str]] | None,
+    params: Params | Mapping[str, float] | None,
+    road: Road | None,
+    speed_kmh: float,
+    duration: float,
+    dt: float,
+    solver: str,
+    initial: str,
+    steps: int | None,
+    threads: int | None,
+    substeps: int,
+    rtol: float,
+    atol: float,
+    front_start: float | None,
+) -> Any: ...
+def sweep_size(
+    vary: str | Sequence[str] | Mapping[str, str | Sequence[float | str]] | None,
+    steps: int | None = None,
+) -> int: ...
+def validate(
+    records: Any,
+    params: Params | Mapping[str, float] | None,
+    road: Road | None,
+    speed_kmh: float,
+    duration: float,
+    dt: float,
+    solver: str,
+    initial: str,
+    substeps: int,
+    rtol: float,
+    atol: float,
+    front_start: float | None,
+) -> dict[str, Any]: ...
+def cli_main(argv: list[str]) -> int: ...
+def assess(kind: str, scenario: Mapping[str, Any] | _Path | None) -> dict[str, Any]: ...
+def assess_example() -> str: ...
+def modes(params: Params | Mapping[str, float] | None) -> dict[str, Any]: ...
+def frf(
+    params: Params | Mapping[str, float] | None,
+    speed_kmh: float,
+    f_min_hz: float,
+    f_max_hz: float,
+    points: int,
+) -> dict[str, Any]: ...
+def spectral(
+    params: Params | Mapping[str, float] | None,
+    road_class: str | None,
+    gd_n0: float | None,
+    waviness: float | None,
+    n_min: float | None,
+    n_max: float | None,
+    bandpass: str | tuple[float, float] | None,
+    speed_kmh: float,
+) -> dict[str, Any]: ...
+def fit_road(
+    targets: str | Mapping[str, float],
+    params: Params | Mapping[str, float] | None,
+    speed_kmh: float,
+    fix_waviness: float | None,
+    n_min: float | None,
+    n_max: float | None,
+    bandpass: str | tuple[float, float] | None,
+) -> dict[str, Any]: ...
+def spectral_sweep(
+    vary: str | Sequence[str] | Mapping[str, str | Sequence[float | str]] | None,
+    params: Params | Mapping[str, float] | None,
+    road: Road | None,
+    speed_kmh: float,
+    steps: int | None,
+    threads: int | None,
+) -> dict[str, NDArray[Any]]: ...
+def recommend(
+    params: Params | Mapping[str, float] | None,
+    road: Road | None,
+    method: str,
+    vary: str | Sequence[str] | Mapping[str, str | Sequence[float | str]] | None,
+    steps: int | None,
+    dlc_tolerance_pct: float,
+    require_road_friendly: bool,
+    travel: bool,
+    threads: int | None,
+    speed_kmh: float,
+    duration: float,
+    dt: float,
+    solver: str,
+    initial: str,
+) -> dict[str, Any]: ...
+def sweep_method(name: str) -> str: ...
 def weighting(
     signal: ArrayLike, fs: float, weighting: str = "Wk", *, method: str = "filter"
 ) -> _FloatArray: ...
@@ -306,3 +423,10 @@ def spatial_damage(
     n: float = 4.0,
     q: float = 95.0,
 ) -> float: ...
+
+IK301_NONLINEAR_TOML: str
+
+def load_vehicle(path: _Path) -> tuple[Params, dict[str, Any]]: ...
+def vehicle_from_toml(text: str, source: str = "<string>") -> tuple[Params, dict[str, Any]]: ...
+def nonlinear_names() -> list[str]: ...
+def nonlinear_features(nonlinear: Mapping[str, Any] | None) -> list[str]: ...

@@ -1,31 +1,208 @@
-//! Translation between Python objects and core values: the `BusdynError` exception, numpy
-//! arrays in (any numeric dtype, any strides, checked for shape and finiteness) and out.
+//! Translation between Python objects and core values: core errors raised as the exception
+//! classes of `busdyn._errors`, integers checked against the core's ranges, long calls that
+//! stay interruptible by Ctrl-C, numpy arrays in (any numeric dtype, any strides, checked for
+//! shape and finiteness) and out.
 
+use std::time::Duration;
+
+use busdyn_core::BusdynError as CoreError;
 use nalgebra::{Dim, Matrix, RawStorage};
 use numpy::ndarray::Array2;
 use numpy::{
     IntoPyArray, PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray,
     PyUntypedArrayMethods,
 };
+use pyo3::exceptions::{PyKeyboardInterrupt, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyString;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyBool, PyString};
 
-pyo3::create_exception!(
-    busdyn,
-    BusdynError,
-    pyo3::exceptions::PyValueError,
-    "Every error of busdyn: invalid parameters, runs, roads, signals or files. A ValueError \
-     whose message is the core's message (the offending value and what is allowed)."
-);
+/// The module that defines busdyn's exception classes.
+fn errors(py: Python<'_>) -> PyResult<&Bound<'_, PyModule>> {
+    static MODULE: PyOnceLock<Py<PyModule>> = PyOnceLock::new();
+    MODULE
+        .get_or_try_init(py, || Ok(py.import("busdyn._errors")?.unbind()))
+        .map(|m| m.bind(py))
+}
 
-/// Raise a core error as `busdyn.BusdynError` with the core's message.
-pub fn core_err(e: busdyn_core::BusdynError) -> PyErr {
-    BusdynError::new_err(e.to_string())
+/// errno for the kinds of I/O failure a user meets (the rest stay `None`).
+fn errno_of(kind: std::io::ErrorKind) -> Option<i32> {
+    use std::io::ErrorKind as K;
+    Some(match kind {
+        K::NotFound => 2,
+        K::PermissionDenied => 13,
+        K::AlreadyExists => 17,
+        K::IsADirectory => 21,
+        K::InvalidInput => 22,
+        K::StorageFull => 28,
+        K::BrokenPipe => 32,
+        _ => return None,
+    })
+}
+
+/// The Python exception for a core error, built under the GIL.
+fn exception(py: Python<'_>, e: &CoreError) -> PyResult<PyErr> {
+    let m = errors(py)?;
+    let msg = e.to_string();
+    let make = |class: &str, attrs: &[(&str, Py<PyAny>)]| -> PyResult<PyErr> {
+        let obj = m.getattr(class)?.call1((msg.clone(),))?;
+        for (k, v) in attrs {
+            obj.setattr(*k, v.bind(py))?;
+        }
+        Ok(PyErr::from_value(obj))
+    };
+    let s = |v: &str| -> Py<PyAny> { PyString::new(py, v).into_any().unbind() };
+    let f = |v: f64| -> PyResult<Py<PyAny>> { Ok(v.into_pyobject(py)?.into_any().unbind()) };
+    match e {
+        CoreError::InvalidValue {
+            name,
+            value,
+            allowed,
+        } => make(
+            "ParameterError",
+            &[
+                ("key", s(name)),
+                ("value", s(value)),
+                ("allowed", s(allowed)),
+            ],
+        ),
+        CoreError::File {
+            file,
+            line,
+            message,
+        } => {
+            let line: Py<PyAny> = if *line == 0 {
+                py.None()
+            } else {
+                line.into_pyobject(py)?.into_any().unbind()
+            };
+            make(
+                "FileError",
+                &[
+                    ("path", s(file)),
+                    ("line", line),
+                    ("filename", s(file)),
+                    ("strerror", s(message)),
+                ],
+            )
+        }
+        CoreError::Io {
+            file,
+            message,
+            kind,
+            ..
+        } => {
+            let class = match kind {
+                std::io::ErrorKind::NotFound => "MissingFileError",
+                std::io::ErrorKind::PermissionDenied => "FilePermissionError",
+                _ => "FileError",
+            };
+            let errno: Py<PyAny> = match errno_of(*kind) {
+                Some(n) => n.into_pyobject(py)?.into_any().unbind(),
+                None => py.None(),
+            };
+            make(
+                class,
+                &[
+                    ("path", s(file)),
+                    ("line", py.None()),
+                    ("filename", s(file)),
+                    ("strerror", s(message)),
+                    ("errno", errno),
+                ],
+            )
+        }
+        CoreError::RoadTooShort {
+            needed_length_m,
+            profile_from_m,
+            profile_to_m,
+            ..
+        } => make(
+            "RoadTooShortError",
+            &[
+                ("needed_length_m", f(*needed_length_m)?),
+                ("profile_from_m", f(*profile_from_m)?),
+                ("profile_to_m", f(*profile_to_m)?),
+            ],
+        ),
+        CoreError::Signal { what, .. } => make("SignalError", &[("what", s(what))]),
+        CoreError::Numerical { what, .. } => make("NumericalError", &[("what", s(what))]),
+        CoreError::InCase { case, error } => {
+            let cause = exception(py, error)?.into_value(py).into_any();
+            make("SweepCaseError", &[("case", s(case)), ("cause", cause)])
+        }
+        CoreError::Interrupted { what } => {
+            Ok(PyKeyboardInterrupt::new_err(format!("interrupted: {what}")))
+        }
+    }
+}
+
+/// Raise a core error as its `busdyn` exception class, with the core's message.
+pub fn core_err(e: CoreError) -> PyErr {
+    Python::attach(|py| {
+        exception(py, &e).unwrap_or_else(|import_failed| {
+            // Only if busdyn._errors cannot be imported: still a ValueError with the message.
+            PyValueError::new_err(format!("{e} (and busdyn._errors failed: {import_failed})"))
+        })
+    })
+}
+
+/// A Python integer as an `i64` in `min..=max`, or a `ParameterError` naming `name` and the
+/// range (also for integers too large for the engine, `True`/`False`, floats and strings).
+pub fn int_in(obj: &Bound<'_, PyAny>, name: &str, min: i64, max: i64) -> PyResult<i64> {
+    let allowed = format!("a whole number from {min} to {max}");
+    if obj.is_instance_of::<PyBool>() {
+        return Err(invalid(name, repr_of(obj), &allowed));
+    }
+    match obj.extract::<i64>() {
+        Ok(v) if (min..=max).contains(&v) => Ok(v),
+        _ => Err(invalid(name, repr_of(obj), &allowed)),
+    }
+}
+
+/// Run `work` on a worker thread with the GIL released while the calling thread watches for
+/// Ctrl-C. On a signal, `on_interrupt` is called (it tells the core to stop at its next check)
+/// and the worker is waited for. Returns the worker's value and the signal's exception
+/// (`KeyboardInterrupt`), if one came.
+pub fn interruptible<T: Send>(
+    py: Python<'_>,
+    on_interrupt: impl Fn(),
+    work: impl FnOnce() -> T + Send,
+) -> PyResult<(T, Option<PyErr>)> {
+    std::thread::scope(|scope| {
+        let handle = scope.spawn(work);
+        let wait = |until_done: bool| {
+            py.detach(|| {
+                let deadline = std::time::Instant::now() + Duration::from_millis(50);
+                while !handle.is_finished() && (until_done || std::time::Instant::now() < deadline)
+                {
+                    std::thread::sleep(Duration::from_millis(2));
+                }
+            })
+        };
+        let mut signal = None;
+        loop {
+            wait(false);
+            if handle.is_finished() {
+                break;
+            }
+            if let Err(e) = py.check_signals() {
+                on_interrupt();
+                wait(true);
+                signal = Some(e);
+                break;
+            }
+        }
+        let value = handle
+            .join()
+            .map_err(|_| PyValueError::new_err("busdyn: the worker thread panicked"))?;
+        Ok((value, signal))
+    })
 }
 
 /// A `busdyn.BusdynError` with `name = value: allowed`, the core's wording for a bad value.
 pub fn invalid(name: &str, value: impl ToString, allowed: &str) -> PyErr {
-    core_err(busdyn_core::BusdynError::invalid(name, value, allowed))
+    core_err(CoreError::invalid(name, value, allowed))
 }
 
 /// `?`-friendly conversion of core results.

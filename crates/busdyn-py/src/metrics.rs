@@ -18,19 +18,15 @@ use serde::Serialize;
 use crate::convert::{CoreResult, core_err, invalid, matrix, vec_f64};
 
 /// Any serialisable core value as plain Python objects (dict, list, float, int, str, bool,
-/// None for a missing value or a non-finite float), keys in the struct's field order.
-///
-/// The value goes through its JSON text: serde_json writes each f64 as the shortest string that
-/// reads back to the same bits and Python's `json` parses it correctly rounded, so every number
-/// arrives unchanged.
+/// None for a missing value), keys in the struct's field order, converted directly by
+/// `pythonize` (every float arrives with its exact bits).
 pub fn to_py<'py, T: Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
-    let text = serde_json::to_string(value).map_err(|e| {
+    pythonize::pythonize(py, value).map_err(|e| {
         core_err(busdyn_core::BusdynError::Numerical {
             what: "conversion to Python".into(),
             message: e.to_string(),
         })
-    })?;
-    py.import("json")?.call_method1("loads", (text,))
+    })
 }
 
 // The running r.m.s. defaults below are written as the literal 1.0 so Python sees the value in
@@ -49,7 +45,7 @@ pub fn weighting_names() -> Vec<&'static str> {
 
 /// Frequency-weight `signal` (sampled at `fs` Hz) with an ISO 2631-1 weighting: `"Wk"`
 /// (vertical seat), `"Wd"`, `"Wc"`, `"We"`, `"Wf"`, `"Wj"` or `"Wb"`. `method="filter"` runs the
-/// causal digital filter from rest (fs must be at least 2.5 times the weighting's band-limiting
+/// causal digital filter, starting in the steady state of the record's mean (the same as removing the mean: every weighting blocks DC) (fs must be at least 2.5 times the weighting's band-limiting
 /// frequency, 250 Hz for Wk); `method="fft"` applies the exact analog response on the record's
 /// FFT grid (circular). Same unit as the input. Releases the GIL.
 #[pyfunction]
@@ -83,7 +79,7 @@ pub fn weighting_factor<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let w = weighting_of(weighting)?;
     if let Ok(f) = freq_hz.extract::<f64>() {
-        return Ok(PyFloat::new(py, w.magnitude(f)).into_any());
+        return Ok(PyFloat::new(py, w.response_at(f).py()?.norm()).into_any());
     }
     let f = vec_f64(freq_hz, "freq_hz")?;
     let m: Vec<f64> = f.iter().map(|&x| w.magnitude(x)).collect();
@@ -101,7 +97,7 @@ pub fn weighting_response<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let w = weighting_of(weighting)?;
     if let Ok(f) = freq_hz.extract::<f64>() {
-        let h = w.response(f);
+        let h = w.response_at(f).py()?;
         return Ok(pyo3::types::PyComplex::from_doubles(py, h.re, h.im).into_any());
     }
     let f = vec_f64(freq_hz, "freq_hz")?;
@@ -324,10 +320,11 @@ pub fn axle_load_metrics<'py>(
     to_py(py, &AxleLoadMetrics::compute(&z, static_load, n).py()?)
 }
 
-/// Eisenmann's dynamic road stress factor 1 + 6 DLC^2 + 3 DLC^4.
+/// Eisenmann's dynamic road stress factor 1 + 6 DLC^2 + 3 DLC^4 (the mean of (Z/Z_st)^4 for a
+/// Gaussian load); a negative or non-finite DLC is an error.
 #[pyfunction]
-pub fn eisenmann_factor(dlc: f64) -> f64 {
-    road_load::eisenmann_factor(dlc)
+pub fn eisenmann_factor(dlc: f64) -> PyResult<f64> {
+    road_load::gaussian_eisenmann_n(dlc, 4).py()
 }
 
 /// The `q`-th percentile over road locations of the normalised aggregate force

@@ -37,6 +37,12 @@ fn value_of(name: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
         .map_err(|_| invalid(&format!("parameter {name}"), repr_of(value), "a number"))
 }
 
+/// The core's error for an unknown parameter name (it lists the known names).
+fn unknown_core(name: &str) -> busdyn_core::BusdynError {
+    let mut p = BusParams::ik301();
+    p.set(name, 0.0).expect_err("the name is unknown")
+}
+
 /// The message for an unknown parameter name, with the list of known names.
 fn unknown(name: &str) -> String {
     format!(
@@ -160,20 +166,14 @@ impl PyParams {
     /// every key is required). Errors name the file and line.
     #[staticmethod]
     fn from_toml(path: PathBuf) -> PyResult<Self> {
-        let source = path.display().to_string();
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            crate::convert::core_err(busdyn_core::BusdynError::Io {
-                action: "read".into(),
-                file: source.clone(),
-                message: e.to_string(),
-            })
-        })?;
+        let text = busdyn_core::io::read_text(&path).py()?;
         Ok(Self {
-            inner: BusParams::from_toml_str(&text, &source).py()?,
+            inner: BusParams::from_toml_str(&text, &path.display().to_string()).py()?,
         })
     }
 
-    /// Load a parameter file, JSON if its name ends in `.json`, TOML otherwise.
+    /// Load a parameter file: JSON if it starts with `{` or its name ends in `.json`, TOML
+    /// otherwise.
     #[staticmethod]
     fn from_file(path: PathBuf) -> PyResult<Self> {
         Ok(Self {
@@ -195,46 +195,24 @@ impl PyParams {
     /// an unknown key is an error.
     #[staticmethod]
     fn from_dict(values: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let mut base: Option<BusParams> = None;
+        let mut preset: Option<String> = None;
         let mut given: Vec<(String, f64)> = Vec::new();
         for (k, v) in values.iter() {
             let key: String = k
                 .extract()
                 .map_err(|_| invalid("parameter name", repr_of(&k), "a string"))?;
             if key == "preset" {
-                let name: String = v.extract().map_err(|_| {
+                preset = Some(v.extract().map_err(|_| {
                     invalid("preset", repr_of(&v), "a preset name such as \"ik301\"")
-                })?;
-                base = Some(BusParams::preset(&name).py()?);
+                })?);
                 continue;
-            }
-            if param_info(&key).is_none() {
-                return Err(crate::convert::BusdynError::new_err(unknown(&key)));
             }
             let x = value_of(&key, &v)?;
             given.push((key, x));
         }
-        let mut p = match base {
-            Some(b) => b,
-            None => {
-                let missing: Vec<&str> = param_names()
-                    .into_iter()
-                    .filter(|n| !given.iter().any(|(k, _)| k == n))
-                    .collect();
-                if !missing.is_empty() {
-                    return Err(invalid(
-                        "parameters dict",
-                        format!("missing {}", missing.join(", ")),
-                        "every parameter, or \"preset\": \"ik301\" to fill the missing ones",
-                    ));
-                }
-                BusParams::ik301()
-            }
-        };
-        for (k, x) in &given {
-            p.set(k, *x).py()?;
-        }
-        Self::new_checked(p)
+        Ok(Self {
+            inner: BusParams::from_entries(preset.as_deref(), &given, "parameters dict").py()?,
+        })
     }
 
     /// Every parameter as a dict `{name: value}` in table order.
@@ -298,7 +276,7 @@ impl PyParams {
 
     fn __setitem__(&mut self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
         if param_info(name).is_none() {
-            return Err(crate::convert::BusdynError::new_err(unknown(name)));
+            return Err(crate::convert::core_err(unknown_core(name)));
         }
         let x = value_of(name, value)?;
         self.set_checked(name, x)

@@ -5,15 +5,16 @@
 use std::sync::OnceLock;
 
 use busdyn_core::assessment::RunMetrics;
+use busdyn_core::nonlinear::NonlinearSummary;
 use busdyn_core::run::{InitialState, Simulation};
 use busdyn_core::solver::{SolverConfig, SolverKind};
-use busdyn_core::{RunConfig, simulate as core_simulate};
+use busdyn_core::{RunConfig, simulate_nonlinear};
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::convert::{CoreResult, array1, core_err, invalid, stack_columns};
+use crate::convert::{CoreResult, array1, core_err, int_in, stack_columns};
 use crate::model::PyModel;
 use crate::params::PyParams;
 use crate::road::PyRoad;
@@ -26,15 +27,14 @@ pub fn run_config(
     dt: f64,
     solver: &str,
     initial: &str,
-    substeps: i64,
+    substeps: &Bound<'_, PyAny>,
     rtol: f64,
     atol: f64,
     front_start: Option<f64>,
 ) -> PyResult<RunConfig> {
     let kind: SolverKind = solver.parse().py()?;
     let initial: InitialState = initial.parse().py()?;
-    let substeps = u32::try_from(substeps)
-        .map_err(|_| invalid("rk4 substeps", substeps, "an integer from 1 to 4294967295"))?;
+    let substeps = int_in(substeps, "rk4 substeps", 1, u32::MAX.into())? as u32;
     let run = RunConfig {
         speed_kmh,
         duration_s: duration,
@@ -52,13 +52,10 @@ pub fn run_config(
     Ok(run)
 }
 
-/// Simulate the bus: `params` (IK-301 if None; a dict is a set of overrides on IK-301) on `road`
-/// (the default road if None) at `speed_kmh` for `duration` s with output step `dt` s, solver
-/// `"exact"`, `"rk4"` (with `substeps`) or `"dopri5"` (with `rtol`, `atol`), initial state
-/// `"zero"` or `"equilibrium"`, front wheel at `front_start` m (default: rear wheel on the
-/// profile's first point). `busdyn.simulate()` is the paper's nominal run. Releases the GIL.
+/// Simulate the bus (every argument explicit; `busdyn.simulate` has the defaults and the
+/// documentation). Releases the GIL.
 #[pyfunction]
-#[pyo3(signature = (params = None, road = None, speed_kmh = 80.0, duration = 7.0, dt = 1e-3, solver = "exact", initial = "zero", *, substeps = 1, rtol = 1e-8, atol = 1e-10, front_start = None))]
+#[pyo3(signature = (params, road, speed_kmh, duration, dt, solver, initial, substeps, rtol, atol, front_start, nonlinear = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
     py: Python<'_>,
@@ -69,13 +66,15 @@ pub fn simulate(
     dt: f64,
     solver: &str,
     initial: &str,
-    substeps: i64,
+    substeps: &Bound<'_, PyAny>,
     rtol: f64,
     atol: f64,
     front_start: Option<f64>,
+    nonlinear: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PySimulation> {
     let p = PyParams::from_arg(params)?;
-    let profile = PyRoad::from_arg(road);
+    let nl = crate::nonlinear::nonlinear_from_arg(nonlinear)?;
+    let road = PyRoad::from_arg(road);
     let run = run_config(
         speed_kmh,
         duration,
@@ -87,8 +86,10 @@ pub fn simulate(
         atol,
         front_start,
     )?;
-    let road_description = profile.describe();
-    let sim = py.detach(move || core_simulate(&p, &profile, &run)).py()?;
+    let road_description = road.describe();
+    let sim = py
+        .detach(move || simulate_nonlinear(&p, &nl, &road.profile, &run))
+        .py()?;
     Ok(PySimulation::new(sim, road_description))
 }
 
@@ -316,19 +317,16 @@ impl PySimulation {
         1.0 / self.sim.run.dt_s
     }
 
-    /// The solver's name (`exact`, `rk4` or `dopri5`).
+    /// The method that integrated the run (`exact`, `rk4` or `dopri5`; `auto` resolved).
     #[getter]
     fn solver(&self) -> &'static str {
-        self.sim.run.solver.kind.name()
+        self.sim.solver_used().name()
     }
 
     /// The initial state (`zero` or `equilibrium`).
     #[getter]
     fn initial(&self) -> &'static str {
-        match self.sim.run.initial {
-            InitialState::Zero => "zero",
-            InitialState::Equilibrium => "equilibrium",
-        }
+        self.sim.run.initial.name()
     }
 
     /// Solver work counters: `rhs_evaluations`, `accepted_steps`, `rejected_steps`.
@@ -350,6 +348,16 @@ impl PySimulation {
     fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let m = self.run_metrics(py)?;
         crate::metrics::to_py(py, m)
+    }
+
+    /// What only a nonlinear run has (what `busdyn simulate --metrics-json` writes under
+    /// `"nonlinear"`): `features`, `events` (lift-offs, airborne fractions, seat separations,
+    /// stop impacts), and per axle (`front`, `rear`) the damper force extremes and r.m.s. (N)
+    /// and the largest extension and compression (m). None for a linear run.
+    fn nonlinear_summary<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        NonlinearSummary::of(&self.sim)
+            .map(|s| crate::metrics::to_py(py, &s))
+            .transpose()
     }
 
     /// Warnings a user must see (tyre or seat contact lost, so the linear model is invalid;

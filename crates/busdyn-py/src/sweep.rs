@@ -1,22 +1,29 @@
 //! `busdyn.sweep`: the core's parallel parameter sweep (rayon, deterministic in any thread
 //! count), returning its table as a dict of numpy arrays with the CLI's CSV column names.
 
-use busdyn_core::sweep::{Axis, ColumnData, SweepSpec, paper_axes, run_sweep};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use busdyn_core::road::RoadClass;
+use busdyn_core::sweep::{
+    Axis, ColumnData, MAX_PAPER_STEPS, MAX_REPLICATES, MAX_THREADS, SweepControl, SweepSpec,
+    grid_size, paper_axes, resolve_threads, run_replicate_points, run_sweep_cases,
+};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString};
 
-use crate::convert::{CoreResult, invalid, repr_of};
+use crate::convert::{CoreResult, int_in, interruptible, invalid, repr_of};
 use crate::params::PyParams;
 use crate::road::PyRoad;
 use crate::simulate::run_config;
 
 /// One axis from `name` and its values: a string in the CLI's VALUES syntax (`"-50:50:5"`,
-/// `"abs:3e5,4e5"`, `"A,B"`), or a sequence of numbers (per cent for parameters and groups,
-/// km/h for speed, whole numbers for seed) or of class letters.
+/// `"abs:3e5,4e5"`, `"A,B"`), or a sequence of numbers (read as the axis usually reads them:
+/// per cent for parameters and groups, km/h for speed, whole numbers for seeds) or of class
+/// letters.
 fn axis_from(name: &str, values: &Bound<'_, PyAny>) -> PyResult<Axis> {
     if let Ok(s) = values.cast::<PyString>() {
-        return Axis::parse(&format!("{name}={}", s.to_str()?)).py();
+        return Axis::parse_values(name, s.to_str()?).py();
     }
     let items: Vec<Bound<'_, PyAny>> = values
         .try_iter()
@@ -28,37 +35,54 @@ fn axis_from(name: &str, values: &Bound<'_, PyAny>) -> PyResult<Axis> {
             )
         })?
         .collect::<PyResult<_>>()?;
-    let mut parts = Vec::with_capacity(items.len());
-    for v in &items {
-        if let Ok(s) = v.cast::<PyString>() {
-            parts.push(s.to_str()?.to_string());
-        } else if let Ok(x) = v.extract::<f64>() {
-            // `{:?}` prints the shortest text that parses back to the same f64.
-            parts.push(format!("{x:?}"));
-        } else {
-            return Err(invalid(
-                &format!("sweep axis {name} value"),
-                repr_of(v),
-                "a number or a class letter",
-            ));
-        }
+    if !items.is_empty() && items.iter().all(|v| v.is_instance_of::<PyString>()) {
+        let classes = items
+            .iter()
+            .map(|v| v.extract::<String>()?.parse::<RoadClass>().py())
+            .collect::<PyResult<Vec<_>>>()?;
+        return Axis::classes(classes).py();
     }
-    Axis::parse(&format!("{name}={}", parts.join(","))).py()
+    let numbers = items
+        .iter()
+        .map(|v| {
+            if v.is_instance_of::<PyString>() || v.is_instance_of::<pyo3::types::PyBool>() {
+                return Err(invalid(
+                    &format!("sweep axis {name} value"),
+                    repr_of(v),
+                    "numbers (or, for class, letters), all of one kind",
+                ));
+            }
+            v.extract::<f64>().map_err(|_| {
+                invalid(
+                    &format!("sweep axis {name} value"),
+                    repr_of(v),
+                    "a number or a class letter",
+                )
+            })
+        })
+        .collect::<PyResult<Vec<f64>>>()?;
+    Axis::numbers_default(name, numbers).py()
 }
 
 /// The axes of `vary`: None (the paper's study), one `"NAME=VALUES"` string, a sequence of
 /// them, or a dict `{name: values}` (axes in the dict's order, the first varying slowest).
-fn axes_from(vary: Option<&Bound<'_, PyAny>>, steps: Option<i64>) -> PyResult<Vec<Axis>> {
+pub(crate) fn axes_from(
+    vary: Option<&Bound<'_, PyAny>>,
+    steps: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Vec<Axis>> {
     let vary = vary.filter(|v| !v.is_none());
+    let steps = steps.filter(|s| !s.is_none());
     match (vary, steps) {
         (None, steps) => {
-            let n = steps.unwrap_or(5);
-            let n = usize::try_from(n).map_err(|_| invalid("steps", n, "a positive integer"))?;
+            let n = match steps {
+                Some(s) => int_in(s, "steps", 2, MAX_PAPER_STEPS as i64)? as usize,
+                None => busdyn_core::defaults::SWEEP_STEPS,
+            };
             paper_axes(n).py()
         }
         (Some(_), Some(s)) => Err(invalid(
             "steps",
-            s,
+            repr_of(s),
             "only with the paper's study (vary=None); give the values in vary instead",
         )),
         (Some(v), None) => {
@@ -96,18 +120,15 @@ fn axes_from(vary: Option<&Bound<'_, PyAny>>, steps: Option<i64>) -> PyResult<Ve
     }
 }
 
-/// Run a sweep and return its table as `{column: numpy array}` (numbers as float64, labels as
-/// str), in the CLI's `busdyn sweep --out` column order; `pandas.DataFrame(result)` is the table.
+/// Run a sweep (every argument explicit; `busdyn.sweep` has the defaults and the
+/// documentation) and return its table as `{column: numpy array}`. Releases the GIL; Ctrl-C
+/// stops it with `KeyboardInterrupt`.
 ///
-/// `vary` chooses the grid: None gives the paper's stiffness x damping study at `steps` values
-/// from -50 % to +50 % (5 by default); otherwise one `"NAME=VALUES"` string, a list of them, or
-/// a dict `{name: values}`. NAME: `stiffness`, `damping`, `tyre_stiffness`, `seat_stiffness`,
-/// `seat_damping`, any parameter (`c_fa`, ...), `speed_kmh`, `seed`, `class`. VALUES: `-50,0,50`
-/// or `-50:50:5` (per cent; prefix `scale:` for factors or `abs:` for SI values), class letters.
-/// The other arguments are those of `simulate` (the base case); `threads` workers (default: all
-/// cores). The rows do not depend on the thread count. Releases the GIL.
+/// `replicates`: N road realisations per grid point (columns `<metric>_mean`, `_std`,
+/// `_ci95_lo`, `_ci95_hi`); `cases`: `(start, stop)`, only the grid points `start..stop` (the
+/// chunks of a distributed sweep), with the whole sweep's case numbers.
 #[pyfunction]
-#[pyo3(signature = (vary = None, params = None, road = None, speed_kmh = 80.0, duration = 7.0, dt = 1e-3, solver = "exact", initial = "zero", *, steps = None, threads = None, substeps = 1, rtol = 1e-8, atol = 1e-10, front_start = None))]
+#[pyo3(signature = (vary, params, road, speed_kmh, duration, dt, solver, initial, steps, threads, substeps, rtol, atol, front_start, nonlinear=None, replicates=None, cases=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -119,17 +140,20 @@ pub fn sweep<'py>(
     dt: f64,
     solver: &str,
     initial: &str,
-    steps: Option<i64>,
-    threads: Option<i64>,
-    substeps: i64,
+    steps: Option<&Bound<'py, PyAny>>,
+    threads: Option<&Bound<'py, PyAny>>,
+    substeps: &Bound<'py, PyAny>,
     rtol: f64,
     atol: f64,
     front_start: Option<f64>,
+    nonlinear: Option<&Bound<'py, PyAny>>,
+    replicates: Option<&Bound<'py, PyAny>>,
+    cases: Option<(i64, i64)>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let threads = match threads {
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        Some(n) if n >= 1 => usize::try_from(n).map_err(|_| invalid("threads", n, "at least 1"))?,
-        Some(n) => return Err(invalid("threads", n, "at least 1")),
+    let nl = crate::nonlinear::nonlinear_from_arg(nonlinear)?;
+    let threads = match threads.filter(|t| !t.is_none()) {
+        None => resolve_threads(None).py()?,
+        Some(t) => int_in(t, "threads", 1, MAX_THREADS as i64)? as usize,
     };
     let spec = SweepSpec {
         params: PyParams::from_arg(params)?,
@@ -147,10 +171,44 @@ pub fn sweep<'py>(
         )?,
         axes: axes_from(vary, steps)?,
     };
-    let result = py.detach(move || run_sweep(&spec, threads, None)).py()?;
+    let cancel = AtomicBool::new(false);
+    let control = SweepControl {
+        progress: None,
+        cancel: Some(&cancel),
+    };
+    let replicates = match replicates.filter(|r| !r.is_none()) {
+        None => None,
+        Some(r) => Some(int_in(r, "replicates", 2, MAX_REPLICATES as i64)? as usize),
+    };
+    let range = match cases {
+        None => None,
+        Some((a, b)) if a >= 0 && b > a => Some(a as usize..b as usize),
+        Some((a, b)) => {
+            return Err(invalid(
+                "sweep cases",
+                format!("({a}, {b})"),
+                "(start, stop) with 0 <= start < stop",
+            ));
+        }
+    };
+    let (result, signal) = interruptible(
+        py,
+        || cancel.store(true, Ordering::SeqCst),
+        || match replicates {
+            None => {
+                run_sweep_cases(&spec, &nl, range.clone(), threads, control).map(|r| r.columns())
+            }
+            Some(n) => run_replicate_points(&spec, &nl, n, range.clone(), threads, control)
+                .map(|r| r.columns()),
+        },
+    )?;
+    if let Some(e) = signal {
+        return Err(e);
+    }
+    let columns = result.py()?;
     let out = PyDict::new(py);
     let np = py.import("numpy")?;
-    for (name, col) in result.columns() {
+    for (name, col) in columns {
         match col {
             ColumnData::Number(v) => out.set_item(name, PyArray1::from_vec(py, v))?,
             ColumnData::Text(v) => {
@@ -166,4 +224,15 @@ pub fn sweep<'py>(
 #[pyfunction]
 pub fn sweep_axis_names() -> Vec<String> {
     busdyn_core::sweep::axis_names()
+}
+
+/// Number of grid points of a sweep over `vary` (as [`sweep`] reads it; `steps` for the
+/// paper's study).
+#[pyfunction]
+#[pyo3(signature = (vary, steps=None))]
+pub fn sweep_size(
+    vary: Option<&Bound<'_, PyAny>>,
+    steps: Option<&Bound<'_, PyAny>>,
+) -> PyResult<usize> {
+    Ok(grid_size(&axes_from(vary, steps)?))
 }

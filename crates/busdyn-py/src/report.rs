@@ -1,0 +1,89 @@
+//! `busdyn.report`: the study report of busdyn-report (the CLI's `busdyn report`) written to a
+//! path, with a summary of what it holds returned as a dict.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use busdyn_core::io;
+use busdyn_core::sweep::{MAX_THREADS, SweepControl, resolve_threads};
+use busdyn_report::{Provenance, Study, build_report};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::convert::{CoreResult, int_in, interruptible};
+use crate::params::PyParams;
+use crate::road::PyRoad;
+use crate::simulate::run_config;
+use crate::sweep::axes_from;
+
+/// Build the report (every argument explicit; `busdyn.report` has the defaults and the
+/// documentation), write it to `path` and return `{path, bytes, sweep_cases, figures, tables,
+/// warnings}`. Releases the GIL; Ctrl-C stops it with `KeyboardInterrupt`.
+#[pyfunction]
+#[pyo3(signature = (path, command, vary, params, road, speed_kmh, duration, dt, solver, initial, steps, threads, substeps, rtol, atol, front_start))]
+#[allow(clippy::too_many_arguments)]
+pub fn report<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    command: &str,
+    vary: Option<&Bound<'py, PyAny>>,
+    params: Option<&Bound<'py, PyAny>>,
+    road: Option<&Bound<'py, PyRoad>>,
+    speed_kmh: f64,
+    duration: f64,
+    dt: f64,
+    solver: &str,
+    initial: &str,
+    steps: Option<&Bound<'py, PyAny>>,
+    threads: Option<&Bound<'py, PyAny>>,
+    substeps: &Bound<'py, PyAny>,
+    rtol: f64,
+    atol: f64,
+    front_start: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let threads = match threads.filter(|t| !t.is_none()) {
+        None => resolve_threads(None).py()?,
+        Some(t) => int_in(t, "threads", 1, MAX_THREADS as i64)? as usize,
+    };
+    let study = Study {
+        params: PyParams::from_arg(params)?,
+        road: PyRoad::from_arg(road),
+        run: run_config(
+            speed_kmh,
+            duration,
+            dt,
+            solver,
+            initial,
+            substeps,
+            rtol,
+            atol,
+            front_start,
+        )?,
+        axes: axes_from(vary, steps)?,
+        threads,
+    };
+    let prov = Provenance::now(command);
+    let cancel = AtomicBool::new(false);
+    let control = SweepControl {
+        progress: None,
+        cancel: Some(&cancel),
+    };
+    let (result, signal) = interruptible(
+        py,
+        || cancel.store(true, Ordering::SeqCst),
+        || build_report(&study, &prov, control),
+    )?;
+    if let Some(e) = signal {
+        return Err(e);
+    }
+    let rep = result.py()?;
+    io::write_bytes(&path, rep.html.as_bytes()).py()?;
+    let out = PyDict::new(py);
+    out.set_item("path", path.display().to_string())?;
+    out.set_item("bytes", rep.html.len())?;
+    out.set_item("sweep_cases", rep.sweep_cases)?;
+    out.set_item("figures", rep.figures)?;
+    out.set_item("tables", rep.tables)?;
+    out.set_item("warnings", rep.warnings)?;
+    Ok(out)
+}
