@@ -2,10 +2,10 @@
 """Time busdyn against SciPy on the same work: the nominal run (IK-301, default road, 80 km/h,
 7 s, 1 kHz output), same model matrices, same piecewise-linear road input, same output grid.
 
-Peers (reference/solvers.md §2): ``scipy.signal.lsim`` (exact first-order hold, a Python loop
-per step) and ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6, ``max_step = dt``). Prints the
-wall times, busdyn's speed-up over each and the largest state difference, so the comparison
-checks accuracy as well as speed.
+Peers (docs/solvers.md, "Choosing a solver"): ``scipy.signal.lsim`` (exact first-order hold, a
+Python loop per step) and ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6, ``max_step = dt``).
+Prints the wall times, busdyn's speed-up over each and the largest state difference, so the
+comparison checks accuracy as well as speed.
 
 Run inside the test environment (``bash scripts/test_python.sh`` builds it):
     .venv/bin/python benches/peer_compare.py

@@ -1,10 +1,13 @@
 //! Sweep throughput (runs/s): the paper's 25-case grid and a 100 × 100 grid, on 1 and 2
-//! threads. Each case is a full nominal run plus every metric.
+//! threads, each case a full nominal run plus every metric (streamed, `sweep/streaming.rs`);
+//! and the paper's grid with 8 road realisations per point (`--replicates 8`, 200 runs).
 
 use std::hint::black_box;
 use std::time::Duration;
 
-use busdyn_core::sweep::{RoadSource, SweepSpec, paper_axes, run_sweep};
+use busdyn_core::sweep::{
+    RoadSource, SweepControl, SweepSpec, paper_axes, run_replicates, run_sweep,
+};
 use busdyn_core::{BusParams, RunConfig};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
@@ -37,6 +40,20 @@ fn sweeps(c: &mut Criterion) {
         }
         g.finish();
     }
+    let s = spec(5);
+    let mut g = c.benchmark_group("replicates_paper_5x5_x8");
+    g.throughput(Throughput::Elements(200));
+    for threads in [1, 2] {
+        g.bench_function(format!("threads_{threads}"), |b| {
+            b.iter(|| {
+                black_box(
+                    run_replicates(&s, &Default::default(), 8, threads, SweepControl::default())
+                        .unwrap(),
+                )
+            })
+        });
+    }
+    g.finish();
 }
 
 criterion_group!(benches, sweeps);

@@ -9,6 +9,6 @@ cargo fmt --all -- --check
 echo "== cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 echo "== cargo test"
-cargo test --workspace
+cargo test --workspace --release
 echo "== python package"
 bash scripts/test_python.sh
