@@ -12,8 +12,8 @@ use serde::Serialize;
 use super::comfort_label::{self, ComfortLabel};
 use super::freq_domain;
 use super::stats;
-use super::validate;
 use super::weighting::Weighting;
+use super::{reduce, validate};
 use crate::error::{BusdynError, Result};
 
 /// Integration time of the running r.m.s. that ISO 2631-1 recommends for MTVV ("slow"), s.
@@ -152,7 +152,7 @@ pub fn mtvv_exponential(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<f64> {
 pub fn vdv(aw: &[f64], fs_hz: f64) -> Result<f64> {
     validate::sample_rate("VDV", fs_hz)?;
     validate::signal("VDV", aw, 1, "one value at least")?;
-    Ok((aw.iter().map(|v| (v * v) * (v * v)).sum::<f64>() / fs_hz).powf(0.25))
+    Ok((reduce::sum_by(aw, |v| (v * v) * (v * v)) / fs_hz).powf(0.25))
 }
 
 /// Estimated VDV, eVDV = 1.4·a_w·T^¼ (m/s^1.75), from the r.m.s. `aw_rms` (m/s²) over
@@ -176,7 +176,7 @@ pub fn crest_factor(aw: &[f64]) -> Result<f64> {
 }
 
 fn peak(x: &[f64]) -> f64 {
-    x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+    reduce::max_by(x, 0.0, f64::abs)
 }
 
 /// Everything ISO 2631-1 clause 6 (and Annex C) says about one signal on one axis.
@@ -278,7 +278,7 @@ impl ComfortMetrics {
             n_tau.max(2),
             &format!("one τ = {tau_s} s running-r.m.s. window at fs = {fs_hz} Hz"),
         )?;
-        let mean = signal.iter().sum::<f64>() / signal.len() as f64;
+        let mean = reduce::sum(signal) / signal.len() as f64;
         let weighted = w.design(fs_hz)?.apply_with_history(signal, mean);
 
         let n = signal.len();

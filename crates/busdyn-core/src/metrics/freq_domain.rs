@@ -29,7 +29,7 @@ pub fn weighted_rms_freq(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<f64
     check(&what, signal, fs_hz)?;
     let n = signal.len();
     let m = fast_len(n);
-    let mean = signal.iter().sum::<f64>() / n as f64;
+    let mean = super::reduce::sum(signal) / n as f64;
     let mut padded = Vec::with_capacity(m);
     padded.extend(signal.iter().map(|v| v - mean));
     padded.resize(m, 0.0);

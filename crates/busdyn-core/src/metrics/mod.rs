@@ -22,6 +22,7 @@ pub mod sos;
 pub mod stats;
 pub mod weighting;
 
+mod reduce;
 mod validate;
 
 pub use comfort::ComfortMetrics;

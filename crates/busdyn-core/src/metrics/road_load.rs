@@ -6,7 +6,7 @@
 use serde::Serialize;
 
 use super::stats::{self, SignalStats};
-use super::validate;
+use super::{reduce, validate};
 use crate::error::{BusdynError, Result};
 
 /// Road-load figures of one axle (loads in N, everything else dimensionless).
@@ -72,10 +72,7 @@ impl AxleLoadMetrics {
         validate::signal("axle load metrics", load_n, 1, "one load value at least")?;
         let s = SignalStats::of(load_n)?;
         let dlc = s.std / static_load_n;
-        let power_sum: f64 = load_n
-            .iter()
-            .map(|&z| clipped_pow(z / static_load_n, n))
-            .sum();
+        let power_sum = reduce::sum_by(load_n, |z| clipped_pow(z / static_load_n, n));
         let zero = load_n.iter().filter(|&&z| z <= 0.0).count();
         let len = load_n.len() as f64;
         Ok(Self {
@@ -228,12 +225,15 @@ pub fn spatial_damage_percentile(
     }
     let m = (covered as usize + 1).min(front_n.len());
     let norm = clipped_pow(front_static_n, n) + clipped_pow(rear_static_n, n);
+    // The rear index of location i is i + shift: one whole offset and one fraction for all i.
+    let whole = shift.floor();
+    let frac = shift - whole;
+    let whole = whole as usize;
+    let last = rear_n.len() - 1;
     let aggregate: Vec<f64> = (0..m)
         .map(|i| {
-            let u = (i as f64 + shift).min(last_rear);
-            let j = (u.floor() as usize).min(rear_n.len() - 1);
-            let frac = u - j as f64;
-            let rear = if frac > 0.0 && j + 1 < rear_n.len() {
+            let j = (i + whole).min(last);
+            let rear = if frac > 0.0 && j < last {
                 rear_n[j] + frac * (rear_n[j + 1] - rear_n[j])
             } else {
                 rear_n[j]

@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use super::validate;
+use super::{reduce, validate};
 use crate::error::{BusdynError, Result};
 
 /// The statistics the paper's Table 3 reports for a time history, in the signal's own unit
@@ -29,23 +29,25 @@ impl SignalStats {
     pub fn of(x: &[f64]) -> Result<Self> {
         validate::signal("signal statistics", x, 1, "one value at least")?;
         let n = x.len() as f64;
-        let (mut max, mut min, mut sum) = (f64::NEG_INFINITY, f64::INFINITY, 0.0);
-        for &v in x {
-            max = max.max(v);
-            min = min.min(v);
-            sum += v;
-        }
+        let [max, min, sum] = reduce::lanes3(
+            x,
+            [f64::NEG_INFINITY, f64::INFINITY, 0.0],
+            |a, v| [a[0].max(v), a[1].min(v), a[2] + v],
+            |a, b| [a[0].max(b[0]), a[1].min(b[1]), a[2] + b[2]],
+        );
         // Two passes: the variance from Σ(x − mean)² does not cancel catastrophically when the
         // mean is large against the spread (tyre loads: 64 kN ± 5 kN). The second pass also
         // corrects the mean for the rounding of Σx (so a constant signal has exactly zero spread).
         let rough = sum / n;
-        let (mut dev, mut sq_dev, mut sq) = (0.0, 0.0, 0.0);
-        for &v in x {
-            let d = v - rough;
-            dev += d;
-            sq_dev += d * d;
-            sq += v * v;
-        }
+        let [dev, sq_dev, sq] = reduce::lanes3(
+            x,
+            [0.0; 3],
+            |a, v| {
+                let d = v - rough;
+                [a[0] + d, a[1] + d * d, a[2] + v * v]
+            },
+            |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]],
+        );
         let mean = rough + dev / n;
         let dispersion = ((sq_dev - dev * dev / n) / n).max(0.0);
         Ok(Self {
@@ -62,7 +64,7 @@ impl SignalStats {
 /// Root mean square √(Σx²/N) of `x`. Errors if `x` is empty or holds a non-finite sample.
 pub fn rms(x: &[f64]) -> Result<f64> {
     validate::signal("r.m.s.", x, 1, "one value at least")?;
-    Ok((x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt())
+    Ok((reduce::sum_by(x, |v| v * v) / x.len() as f64).sqrt())
 }
 
 /// The `q`-th percentile (0 ≤ q ≤ 100) of `x` with linear interpolation between order

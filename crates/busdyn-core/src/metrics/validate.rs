@@ -5,6 +5,9 @@ use crate::error::{BusdynError, Result};
 
 /// Rejects a signal with a non-finite sample, naming the first bad index.
 pub(crate) fn finite(what: &str, x: &[f64]) -> Result<()> {
+    if super::reduce::all_finite(x) {
+        return Ok(());
+    }
     match x.iter().position(|v| !v.is_finite()) {
         Some(i) => Err(BusdynError::signal(
             what,

@@ -348,6 +348,6 @@ pub fn weight(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<Vec<f64>> {
     let what = format!("{w} weighting");
     validate::signal(&what, signal, 1, "a signal to weight")?;
     let filter = w.design(fs_hz)?;
-    let mean = signal.iter().sum::<f64>() / signal.len() as f64;
+    let mean = super::reduce::sum(signal) / signal.len() as f64;
     Ok(filter.apply_with_history(signal, mean))
 }
