@@ -5,7 +5,7 @@ use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
     ColumnData, PaperGrid, ReplicateResult, SweepControl, SweepSpec, heat_maps, run_replicates,
 };
-use busdyn_core::{BusdynError, Result};
+use busdyn_core::Result;
 
 use crate::out::Out;
 use crate::sweep_cmd::SweepArgs;
@@ -20,14 +20,6 @@ pub fn run(
     a: &SweepArgs,
     out: &mut Out,
 ) -> Result<()> {
-    if a.plot.is_some() {
-        return Err(BusdynError::invalid(
-            "--plot",
-            "with --replicates",
-            "a sweep without --replicates (heat maps of replicated means are not drawn yet; \
-             plot the _mean columns of --out)",
-        ));
-    }
     let points: usize = spec.axes.iter().map(|x| x.len()).product();
     let bar = crate::out::progress_bar(points, "grid points", 1);
     let tick = || {
@@ -99,6 +91,16 @@ pub fn run(
     }
     if let Some(path) = &a.out {
         writeln!(out, "\nwrote {points} rows to {}", path.display())?;
+    }
+    if let Some(dir) = &a.plot {
+        let maps = busdyn_report::replicate_heat_maps(&result, road_label)?;
+        if let Some(why) = maps.skipped {
+            writeln!(out, "--plot: {why}; none written")?;
+        }
+        for f in &maps.figures {
+            let (svg, png) = busdyn_report::write_figure(&f.figure, dir, &f.stem)?;
+            writeln!(out, "wrote {} and {}", svg.display(), png.display())?;
+        }
     }
     Ok(())
 }

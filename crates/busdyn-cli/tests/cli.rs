@@ -271,6 +271,128 @@ fn sweep_results_do_not_depend_on_the_thread_count() {
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
 }
 
+/// The numeric columns of a busdyn CSV (after its `#` line) by header name.
+fn csv_columns(path: &PathBuf) -> Vec<(String, Vec<f64>)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect())
+        .collect();
+    header
+        .into_iter()
+        .enumerate()
+        .map(|(j, h)| (h, rows.iter().map(|r| r[j]).collect()))
+        .collect()
+}
+
+fn column<'a>(cols: &'a [(String, Vec<f64>)], name: &str) -> &'a [f64] {
+    &cols.iter().find(|(h, _)| h == name).expect(name).1
+}
+
+// Each replicate is an ordinary sweep on one of the printed seeds: the summary columns are the
+// sample mean, the sample standard deviation and mean ± t·s/√n with t(0.975, 2 dof) = 4.303
+// (Student's t table, e.g. NIST/SEMATECH e-Handbook 1.3.6.7.2), recomputed here from three
+// plain `sweep --seed S` runs.
+#[test]
+fn replicated_sweeps_summarise_the_plain_sweeps_of_their_seeds_and_map_them() {
+    let common = [
+        "--class",
+        "B",
+        "--vary",
+        "stiffness=-20,20",
+        "--vary",
+        "damping=-20,0,20",
+        "--duration",
+        "2",
+    ];
+    let rep = tmp("replicates.csv");
+    let maps = tmp("replicate-maps");
+    let mut args = vec!["sweep", "--replicates", "3", "--threads", "2"];
+    args.extend(common);
+    args.extend(["--out", rep.to_str().unwrap(), "--plot", maps.to_str().unwrap()]);
+    let o = busdyn(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    assert!(s.contains("Student t = 4.303, 2 dof"), "{s}");
+    assert!(s.contains("Fig. 9 grid - a_w [m/s²], mean ± 95 % half-width"), "{s}");
+    let seeds: Vec<String> = s
+        .lines()
+        .find_map(|l| l.split("; seeds ").nth(1))
+        .expect("the seeds line")
+        .split(" (")
+        .next()
+        .unwrap()
+        .split(", ")
+        .map(String::from)
+        .collect();
+    assert_eq!(seeds.len(), 3, "{s}");
+    assert_eq!(seeds[0], "1", "replicate 0 is the road's own seed");
+
+    let plain: Vec<_> = seeds
+        .iter()
+        .map(|seed| {
+            let f = tmp(&format!("plain-{seed}.csv"));
+            let mut args = vec!["sweep", "--seed", seed.as_str()];
+            args.extend(common);
+            args.extend(["--out", f.to_str().unwrap()]);
+            let o = busdyn(&args);
+            assert!(o.status.success(), "{}", stderr(&o));
+            csv_columns(&f)
+        })
+        .collect();
+    let summary = csv_columns(&rep);
+    for metric in ["aw_m_s2", "dlc_front", "cf_rear"] {
+        let mean = column(&summary, &format!("{metric}_mean"));
+        let std = column(&summary, &format!("{metric}_std"));
+        let lo = column(&summary, &format!("{metric}_ci95_lo"));
+        let hi = column(&summary, &format!("{metric}_ci95_hi"));
+        assert_eq!(mean.len(), 6);
+        for k in 0..6 {
+            let x: Vec<f64> = plain.iter().map(|c| column(c, metric)[k]).collect();
+            let m = x.iter().sum::<f64>() / 3.0;
+            let sd = (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / 2.0).sqrt();
+            let h = 4.303 * sd / 3f64.sqrt();
+            let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol * b.abs().max(1e-12);
+            assert!(close(mean[k], m, 1e-12), "{metric}[{k}]: {} vs {m}", mean[k]);
+            assert!(close(std[k], sd, 1e-9), "{metric}[{k}]: {} vs {sd}", std[k]);
+            // 4.303 is the table's rounding of 4.302653.
+            assert!(close(hi[k] - m, h, 1e-4) && close(m - lo[k], h, 1e-4), "{metric}[{k}]");
+        }
+    }
+    for stem in ["aw", "dlc_front", "dlc_rear", "cf_front", "cf_rear"] {
+        let f = maps.join(format!("{stem}_replicates.svg"));
+        let svg = std::fs::read_to_string(&f).unwrap_or_default();
+        assert!(svg.contains("mean of 3 road realisations"), "{}", f.display());
+        assert!(maps.join(format!("{stem}_replicates.png")).exists());
+    }
+
+    // The same numbers on one thread.
+    let one = tmp("replicates-1.csv");
+    let mut args = vec!["sweep", "--replicates", "3", "--threads", "1"];
+    args.extend(common);
+    args.extend(["--out", one.to_str().unwrap()]);
+    assert!(busdyn(&args).status.success());
+    assert_eq!(std::fs::read(&rep).unwrap(), std::fs::read(&one).unwrap());
+
+    // A measured road has one realisation; a seed axis would fight the replicates.
+    let road = tmp("replicate-road.csv");
+    assert!(
+        busdyn(&["road", "generate", "--out", road.to_str().unwrap()])
+            .status
+            .success()
+    );
+    assert_fails(
+        &["sweep", "--replicates", "3", "--road", road.to_str().unwrap()],
+        &["measured", "synthetic road"],
+    );
+    assert_fails(
+        &["sweep", "--replicates", "3", "--vary", "seed=1,2"],
+        &["seed", "drop the seed axis"],
+    );
+    assert_fails(&["sweep", "--replicates", "1"], &["--replicates", "2 to"]);
+}
+
 #[test]
 fn bad_sweeps_are_reported() {
     assert_fails(

@@ -1,8 +1,12 @@
 //! Heat maps of a 2-axis sweep: a_w, DLC and CF per axle over the grid, like the paper's
-//! Figs. 9, 12, 13 (the metrics and their labels come from the core's sweep metric table).
+//! Figs. 9, 12, 13 (the metrics and their labels come from the core's sweep metric table); for
+//! a sweep over road realisations, the mean beside the relative width of its 95 % confidence
+//! interval.
 
 use busdyn_core::Result;
-use busdyn_core::sweep::{AxisValues, PaperGrid, SweepResult, heat_maps as mapped_metrics};
+use busdyn_core::sweep::{
+    AxisValues, PaperGrid, ReplicateResult, SweepResult, SweptMetric, heat_maps as mapped_metrics,
+};
 use busdyn_plot::{Field, HeatMap, HeatPanel};
 
 use crate::figures::{NamedFigure, PanelRange, plot_error};
@@ -16,75 +20,105 @@ pub struct HeatMaps {
     pub skipped: Option<&'static str>,
 }
 
+/// The two axes of a mapped grid: values and labels.
+struct Grid {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    x_label: String,
+    y_label: String,
+}
+
+impl Grid {
+    /// The paper's stiffness × damping grid in % of nominal, or any grid of exactly two
+    /// numeric axes; otherwise why it cannot be mapped.
+    fn of(result: &SweepResult) -> std::result::Result<Self, &'static str> {
+        if let Some(g) = PaperGrid::of(result) {
+            return Ok(Self {
+                x: g.stiffness.to_vec(),
+                y: g.damping.to_vec(),
+                x_label: "stiffness c_fa, c_ra [% of nominal]".to_string(),
+                y_label: "damping b_fa, b_ra [% of nominal]".to_string(),
+            });
+        }
+        match result.axes.as_slice() {
+            [a, b] => match (&a.values, &b.values) {
+                (AxisValues::Numbers(va), AxisValues::Numbers(vb)) => Ok(Self {
+                    x: va.clone(),
+                    y: vb.clone(),
+                    x_label: a.column_name(),
+                    y_label: b.column_name(),
+                }),
+                _ => Err("heat maps need two numeric axes (not class)"),
+            },
+            _ => Err("heat maps need a grid of exactly two numeric axes"),
+        }
+    }
+
+    /// `value(i, j)` at every (x[i], y[j]), row-major over x.
+    fn field(&self, value: impl Fn(usize, usize) -> f64) -> Vec<f64> {
+        (0..self.x.len())
+            .flat_map(|i| (0..self.y.len()).map(move |j| (i, j)))
+            .map(|(i, j)| value(i, j))
+            .collect()
+    }
+}
+
+/// The finite range of `z` as the report's panel record.
+fn range(label: &str, z: &[f64]) -> PanelRange {
+    let finite = z.iter().copied().filter(|v| v.is_finite());
+    let (min, max) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    PanelRange {
+        y_label: label.to_string(),
+        min,
+        max,
+    }
+}
+
+fn title(metric: &SweptMetric) -> String {
+    match metric.paper_figure {
+        Some(f) => format!("{f} — {}", metric.title),
+        None => metric.title.to_string(),
+    }
+}
+
+fn road_subtitle(road_label: &str) -> String {
+    format!("road: {}", crate::run_figures::road_title(road_label))
+}
+
 /// The heat maps of `result` on the road `road_label`: the paper's stiffness × damping grid in
 /// % of nominal, or any grid of exactly two numeric axes.
 pub fn heat_maps(result: &SweepResult, road_label: &str) -> Result<HeatMaps> {
-    let (x, y, x_label, y_label) = match PaperGrid::of(result) {
-        Some(g) => (
-            g.stiffness.to_vec(),
-            g.damping.to_vec(),
-            "stiffness c_fa, c_ra [% of nominal]".to_string(),
-            "damping b_fa, b_ra [% of nominal]".to_string(),
-        ),
-        None => match result.axes.as_slice() {
-            [a, b] => match (&a.values, &b.values) {
-                (AxisValues::Numbers(va), AxisValues::Numbers(vb)) => {
-                    (va.clone(), vb.clone(), a.column_name(), b.column_name())
-                }
-                _ => {
-                    return Ok(HeatMaps {
-                        figures: Vec::new(),
-                        skipped: Some("heat maps need two numeric axes (not class)"),
-                    });
-                }
-            },
-            _ => {
-                return Ok(HeatMaps {
-                    figures: Vec::new(),
-                    skipped: Some("heat maps need a grid of exactly two numeric axes"),
-                });
-            }
-        },
+    let grid = match Grid::of(result) {
+        Ok(g) => g,
+        Err(why) => {
+            return Ok(HeatMaps {
+                figures: Vec::new(),
+                skipped: Some(why),
+            });
+        }
     };
     let mut figures = Vec::new();
     for metric in mapped_metrics() {
         let stem = metric
             .heat_map
             .expect("heat_maps() lists metrics with a map");
-        // Row-major over x: z[i * ny + j] at (x[i], y[j]).
-        let z: Vec<f64> = (0..x.len())
-            .flat_map(|i| (0..y.len()).map(move |j| (i, j)))
-            .map(|(i, j)| (metric.get)(&result.at(&[i, j]).expect("in grid").metrics))
-            .collect();
+        let z = grid.field(|i, j| (metric.get)(&result.at(&[i, j]).expect("in grid").metrics));
         let field = Field {
-            x: &x,
-            y: &y,
+            x: &grid.x,
+            y: &grid.y,
             z: &z,
         };
-        let title = match metric.paper_figure {
-            Some(f) => format!("{f} — {}", metric.title),
-            None => metric.title.to_string(),
-        };
-        let fig = HeatMap::new(title, x_label.as_str(), y_label.as_str())
-            .panel(HeatPanel::new(field, metric.axis_label).subtitle(format!(
-                "road: {}",
-                crate::run_figures::road_title(road_label)
-            )))
+        let fig = HeatMap::new(title(metric), grid.x_label.as_str(), grid.y_label.as_str())
+            .panel(HeatPanel::new(field, metric.axis_label).subtitle(road_subtitle(road_label)))
             .draw()
             .map_err(plot_error)?;
-        let finite = z.iter().copied().filter(|v| v.is_finite());
-        let (min, max) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
         figures.push(NamedFigure {
             stem: stem.to_string(),
             caption: format!("{} over the grid ({}).", metric.title, metric.axis_label),
             paper_figure: metric.paper_figure,
-            panels: vec![PanelRange {
-                y_label: metric.axis_label.to_string(),
-                min,
-                max,
-            }],
+            panels: vec![range(metric.axis_label, &z)],
             figure: fig,
         });
     }
@@ -92,4 +126,149 @@ pub fn heat_maps(result: &SweepResult, road_label: &str) -> Result<HeatMaps> {
         figures,
         skipped: None,
     })
+}
+
+/// The heat maps of a sweep over road realisations: per mapped metric, the mean over the
+/// realisations (left) and the width of its 95 % confidence interval relative to the mean, in %
+/// (right), where the study is still too small to trust the surface.
+pub fn replicate_heat_maps(result: &ReplicateResult, road_label: &str) -> Result<HeatMaps> {
+    let grid = match Grid::of(&result.first) {
+        Ok(g) => g,
+        Err(why) => {
+            return Ok(HeatMaps {
+                figures: Vec::new(),
+                skipped: Some(why),
+            });
+        }
+    };
+    let n = result.replicates;
+    let mut figures = Vec::new();
+    for metric in mapped_metrics() {
+        let stem = metric
+            .heat_map
+            .expect("heat_maps() lists metrics with a map");
+        let summary = |i: usize, j: usize| {
+            *result
+                .at(&[i, j])
+                .and_then(|p| p.metric(metric.column))
+                .expect("every grid point summarises every swept metric")
+        };
+        let mean = grid.field(|i, j| summary(i, j).mean);
+        let width = grid.field(|i, j| summary(i, j).relative_ci_width_pct());
+        let width_label = "95 % CI width / mean [%]";
+        let fig = HeatMap::new(
+            format!("{} — mean of {n} road realisations", title(metric)),
+            grid.x_label.as_str(),
+            grid.y_label.as_str(),
+        )
+        .panel(
+            HeatPanel::new(
+                Field {
+                    x: &grid.x,
+                    y: &grid.y,
+                    z: &mean,
+                },
+                metric.axis_label,
+            )
+            .subtitle(road_subtitle(road_label)),
+        )
+        .panel(
+            HeatPanel::new(
+                Field {
+                    x: &grid.x,
+                    y: &grid.y,
+                    z: &width,
+                },
+                width_label,
+            )
+            .subtitle(format!(
+                "relative width of the 95 % confidence interval of the mean (Student t, {} dof)",
+                n - 1
+            )),
+        )
+        .draw()
+        .map_err(plot_error)?;
+        figures.push(NamedFigure {
+            stem: format!("{stem}_replicates"),
+            caption: format!(
+                "{} over the grid, mean of {n} road realisations ({}), and the relative width \
+                 of its 95 % confidence interval.",
+                metric.title, metric.axis_label
+            ),
+            paper_figure: metric.paper_figure,
+            panels: vec![range(metric.axis_label, &mean), range(width_label, &width)],
+            figure: fig,
+        });
+    }
+    Ok(HeatMaps {
+        figures,
+        skipped: None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use busdyn_core::nonlinear::Nonlinear;
+    use busdyn_core::road::RoadSpec;
+    use busdyn_core::sweep::{Axis, RoadSource, SweepControl, SweepSpec, run_replicates};
+    use busdyn_core::{BusParams, RunConfig};
+
+    fn small_study(replicates: usize) -> ReplicateResult {
+        let spec = SweepSpec {
+            params: BusParams::ik301(),
+            road: RoadSource::Synthetic(RoadSpec::default_road()),
+            run: RunConfig {
+                duration_s: 2.0,
+                ..RunConfig::default()
+            },
+            axes: vec![
+                Axis::parse("stiffness=-20,0,20").unwrap(),
+                Axis::parse("damping=-20,20").unwrap(),
+            ],
+        };
+        run_replicates(
+            &spec,
+            &Nonlinear::default(),
+            replicates,
+            2,
+            SweepControl::default(),
+        )
+        .unwrap()
+    }
+
+    // The panels hold the core's summaries: the mean panel is the replicate mean at each grid
+    // point and the right panel (hi − lo)/|mean| from the same summary, so the figure and the
+    // CSV columns (`_mean`, `_ci95_lo/_hi`) cannot disagree.
+    #[test]
+    fn replicate_maps_show_the_mean_and_the_relative_ci_width() {
+        let r = small_study(4);
+        let maps = replicate_heat_maps(&r, "ISO 8608 class A").unwrap();
+        assert!(maps.skipped.is_none());
+        assert_eq!(maps.figures.len(), mapped_metrics().count());
+        let aw = maps
+            .figures
+            .iter()
+            .find(|f| f.stem == "aw_replicates")
+            .expect("the a_w map");
+        assert_eq!(aw.panels.len(), 2);
+        let means: Vec<f64> = r.points.iter().map(|p| p.metric("aw_m_s2").unwrap().mean).collect();
+        let widths: Vec<f64> = r
+            .points
+            .iter()
+            .map(|p| {
+                let m = p.metric("aw_m_s2").unwrap();
+                100.0 * (m.ci95_hi - m.ci95_lo) / m.mean
+            })
+            .collect();
+        let lo = means.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = means.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!((aw.panels[0].min, aw.panels[0].max), (lo, hi));
+        let wlo = widths.iter().copied().fold(f64::INFINITY, f64::min);
+        let whi = widths.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert!((aw.panels[1].min - wlo).abs() < 1e-12 && (aw.panels[1].max - whi).abs() < 1e-12);
+        // Four realisations of one road class differ: the interval has a width.
+        assert!(wlo > 0.0, "{wlo}");
+        assert!(aw.figure.svg().contains("mean of 4 road realisations"));
+    }
 }

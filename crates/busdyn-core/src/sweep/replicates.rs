@@ -63,6 +63,15 @@ impl MetricSummary {
         0.5 * (self.ci95_hi - self.ci95_lo)
     }
 
+    /// Width of the confidence interval relative to the mean, (hi − lo)/|mean|, in % (NaN for
+    /// a zero mean): how far one more study could move the figure.
+    pub fn relative_ci_width_pct(&self) -> f64 {
+        if self.mean == 0.0 {
+            return f64::NAN;
+        }
+        100.0 * (self.ci95_hi - self.ci95_lo) / self.mean.abs()
+    }
+
     /// Summary of `values` with the two-sided 95 % Student quantile `t` for N − 1 degrees of
     /// freedom.
     fn of(metric: &'static str, values: &[f64], t: f64) -> Self {
@@ -183,7 +192,7 @@ pub fn run_replicate_points(
     }
     let Some(recipe) = spec.road.recipe() else {
         return Err(BusdynError::invalid(
-            "replicates",
+            "road for replicates",
             "a measured (file) road",
             "a synthetic road (the default road, or --class/--gd-n0): replicates regenerate the \
              road with new seeds, and a measured profile has only one realisation",
@@ -191,8 +200,8 @@ pub fn run_replicate_points(
     };
     if let Some(a) = spec.axes.iter().find(|a| a.target == Target::Seed) {
         return Err(BusdynError::invalid(
-            "replicates",
-            format!("with a sweep axis {}", a.name),
+            "sweep axis with replicates",
+            &a.name,
             "no seed axis: the replicates choose the seeds (drop the seed axis, or drop \
              --replicates and average the seed axis yourself)",
         ));
