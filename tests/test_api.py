@@ -320,3 +320,23 @@ def test_paper_study_grid() -> None:
     assert list(table["damping_pct"]) == [-50.0, 0.0, 50.0] * 3
     assert "spatial_damage95" in table and "comfort" in table
     assert busdyn.sweep_axis_names()[:2] == ["stiffness", "damping"]
+
+
+def test_the_views_of_the_integration_are_the_columns_of_the_full_outputs() -> None:
+    # simulate() only integrates; .t, .state, .displacement, .velocity and .road come from the
+    # integration and the columns from the outputs built on first use: the same numbers, for
+    # the linear model (exact) and a nonlinear one (dopri5).
+    for run in (
+        busdyn.simulate(duration=2.0),
+        busdyn.simulate(duration=2.0, nonlinear={"tyre_lift_off": True}),
+    ):
+        t, x, u = run.t, run.state, run.road
+        assert x.shape == (run.n_samples, 12) and u.shape == (run.n_samples, 2)
+        dofs = ("driver_m", "seat_m", "body_m", "pitch_rad", "front_axle_m", "rear_axle_m")
+        names = [f"disp_{d}" for d in dofs] + [f"vel_{d}_s" for d in dofs]
+        assert np.array_equal(run["t_s"], t)
+        for j, name in enumerate(names):
+            assert np.array_equal(run[name], x[:, j]), name
+        assert np.array_equal(run.displacement, x[:, :6]) and np.array_equal(run.velocity, x[:, 6:])
+        assert np.array_equal(run["road_front_m"], u[:, 0])
+        assert np.array_equal(run["road_rear_m"], u[:, 1])

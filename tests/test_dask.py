@@ -56,9 +56,7 @@ def local() -> dict[str, Any]:
     return busdyn.sweep(VARY, duration=DURATION, threads=2)
 
 
-def test_dask_sweep_is_bit_identical_to_the_local_sweep(
-    client: Any, local: dict[str, Any]
-) -> None:
+def test_dask_sweep_is_bit_identical_to_the_local_sweep(client: Any, local: dict[str, Any]) -> None:
     for chunk in (1, 7, 30, 1000):
         same(busdyn.sweep(VARY, duration=DURATION, client=client, chunk_size=chunk), local)
     # The default chunk size, and a Params object (sent to the workers as its dict).

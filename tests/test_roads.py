@@ -210,9 +210,7 @@ def test_validate_is_the_clis_json_and_zero_on_the_runs_own_record(
 
 def test_bad_road_inputs_raise_with_the_engines_message(tmp_path: Path) -> None:
     trunc = tmp_path / "t.erd"
-    trunc.write_text(
-        "ERDFILEV2.00\n1, 3, -1, 1, 5, 0.1, -1,\nUNITSNAMmm\nXUNITS  m\nEND\n1\n2\n"
-    )
+    trunc.write_text("ERDFILEV2.00\n1, 3, -1, 1, 5, 0.1, -1,\nUNITSNAMmm\nXUNITS  m\nEND\n1\n2\n")
     with pytest.raises(busdyn.FileError, match="after 2 of 3 numbers") as err:
         busdyn.Road.from_file(trunc)
     assert err.value.path == str(trunc) and err.value.line is not None

@@ -84,9 +84,7 @@ def chunks(total: int, size: int) -> list[tuple[int, int]]:
     return [(a, min(a + size, total)) for a in range(0, total, size)]
 
 
-def run_chunk(
-    args: tuple[Any, ...], replicates: int | None, cases: tuple[int, int]
-) -> Columns:
+def run_chunk(args: tuple[Any, ...], replicates: int | None, cases: tuple[int, int]) -> Columns:
     """One chunk through the native sweep (what a Dask worker runs)."""
     # args is the native sweep's 14 positional arguments (busdyn.sweep builds them).
     native: Any = _core.sweep

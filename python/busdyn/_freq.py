@@ -112,9 +112,7 @@ def fit_road(
     >>> r["iso8608_class"], r["waviness_fixed"]
     ('C', True)
     """
-    return dict(
-        _core.fit_road(targets, params, speed_kmh, fix_waviness, n_min, n_max, bandpass)
-    )
+    return dict(_core.fit_road(targets, params, speed_kmh, fix_waviness, n_min, n_max, bandpass))
 
 
 def spectral_sweep(

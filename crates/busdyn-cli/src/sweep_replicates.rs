@@ -1,11 +1,11 @@
 //! `busdyn sweep --replicates N`: the sweep on N road realisations per grid point, printed as
 //! mean ± 95 % half-width (the core's `run_replicates` does the work; docs/sweeps.md).
 
+use busdyn_core::Result;
 use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
     ColumnData, PaperGrid, ReplicateResult, SweepControl, SweepSpec, heat_maps, run_replicates,
 };
-use busdyn_core::Result;
 
 use crate::out::Out;
 use crate::sweep_cmd::SweepArgs;

@@ -34,6 +34,9 @@ pub use error::{BusdynError, Result};
 pub use nonlinear::Nonlinear;
 pub use params::BusParams;
 pub use road::Profile;
-pub use run::{InitialState, Response, RunConfig, Simulation, simulate, simulate_nonlinear};
+pub use run::{
+    InitialState, Integrated, Response, RunConfig, Simulation, integrate, simulate,
+    simulate_nonlinear,
+};
 pub use solver::{SolverConfig, SolverKind};
 pub use vehicle::Vehicle;

@@ -590,37 +590,7 @@ impl Simulation {
 /// # Ok::<(), busdyn_core::BusdynError>(())
 /// ```
 pub fn simulate(params: &BusParams, road: &Profile, run: &RunConfig) -> Result<Simulation> {
-    run.validate()?;
-    crate::limits::check_memory(
-        "time histories of the run",
-        run.n_samples() as f64 * BYTES_PER_SAMPLE,
-        "use fewer samples (a larger dt or a shorter duration), or a sweep, which keeps only \
-         each case's metrics",
-    )?;
-    let model = Model::new(params)?;
-    let input = run.sample_input(road, params.wheelbase())?;
-    let x0 = run.initial_state(&model, &input.samples[0])?;
-    let mut states = Vec::with_capacity(input.len());
-    let solver_stats = run
-        .solver
-        .integrate(&model, &input, &x0, &mut |_, x| states.push(*x))?;
-    let response = Response::from_states(&model, &input, &states, run.speed_m_s());
-    if let Some(i) = response.displacement[dof::BODY]
-        .iter()
-        .position(|v| !v.is_finite())
-    {
-        return Err(BusdynError::Numerical {
-            what: run.solver.kind.name().into(),
-            message: format!("non-finite state at t = {} s", i as f64 * run.dt_s),
-        });
-    }
-    Ok(Simulation {
-        model,
-        run: *run,
-        response,
-        solver_stats,
-        nonlinear: None,
-    })
+    Ok(integrate(params, &Nonlinear::default(), road, run)?.into_simulation())
 }
 
 /// Simulate the bus with nonlinear characteristics `nonlinear` (docs/nonlinear.md). Neutral
@@ -632,29 +602,109 @@ pub fn simulate_nonlinear(
     road: &Profile,
     run: &RunConfig,
 ) -> Result<Simulation> {
-    if nonlinear.is_linear() {
-        return simulate(params, road, run);
+    Ok(integrate(params, nonlinear, road, run)?.into_simulation())
+}
+
+/// A run integrated but not yet expanded into its outputs: the states at the output samples
+/// and the sampled wheel input, from which [`Integrated::response`] derives every time history.
+/// Python's `busdyn.simulate` keeps this and builds the 32 output columns only when one is read.
+#[derive(Debug, Clone)]
+pub struct Integrated {
+    /// The assembled model.
+    pub model: Model,
+    /// The run settings used.
+    pub run: RunConfig,
+    /// The road under both wheels at the output samples, m.
+    pub input: SampledInput,
+    /// The state x = [q, q̇] at each output sample (SI units, θ in rad).
+    pub states: Vec<State>,
+    /// Solver work counters.
+    pub solver_stats: SolverStats,
+    /// The nonlinear model, for a run with nonlinear features.
+    pub nonlinear: Option<NonlinearModel>,
+}
+
+impl Integrated {
+    /// Every time history of the run (the same numbers whenever it is computed).
+    pub fn response(&self) -> Response {
+        let v = self.run.speed_m_s();
+        match &self.nonlinear {
+            None => Response::from_states(&self.model, &self.input, &self.states, v),
+            Some(nl) => Response::from_nonlinear_states(nl, &self.input, &self.states, v),
+        }
     }
-    let nl = NonlinearModel::new(params, nonlinear)?;
+
+    /// The run with every output, as [`simulate`] returns it.
+    pub fn into_simulation(self) -> Simulation {
+        let response = self.response();
+        Simulation {
+            model: self.model,
+            run: self.run,
+            response,
+            solver_stats: self.solver_stats,
+            nonlinear: self.nonlinear,
+        }
+    }
+
+    /// The run with every output, leaving `self` as it is.
+    pub fn simulation(&self) -> Simulation {
+        Simulation {
+            model: self.model.clone(),
+            run: self.run,
+            response: self.response(),
+            solver_stats: self.solver_stats,
+            nonlinear: self.nonlinear.clone(),
+        }
+    }
+
+    /// The method that integrated the run (`auto` resolved).
+    pub fn solver_used(&self) -> crate::solver::SolverKind {
+        self.run.solver.kind.resolve(self.nonlinear.is_some())
+    }
+}
+
+/// Validate everything, sample the wheel inputs and integrate the bus (with `nonlinear`'s
+/// characteristics unless they are neutral) on `road` with `run`; the outputs are left to
+/// [`Integrated::response`].
+pub fn integrate(
+    params: &BusParams,
+    nonlinear: &Nonlinear,
+    road: &Profile,
+    run: &RunConfig,
+) -> Result<Integrated> {
+    run.validate()?;
+    crate::limits::check_memory(
+        "time histories of the run",
+        run.n_samples() as f64 * BYTES_PER_SAMPLE,
+        "use fewer samples (a larger dt or a shorter duration), or a sweep, which keeps only \
+         each case's metrics",
+    )?;
+    let nl = if nonlinear.is_linear() {
+        None
+    } else {
+        Some(NonlinearModel::new(params, nonlinear)?)
+    };
     let model = Model::new(params)?;
     let input = run.sample_input(road, params.wheelbase())?;
     let x0 = run.initial_state(&model, &input.samples[0])?;
     let mut states = Vec::with_capacity(input.len());
-    let solver_stats = run
-        .solver
-        .integrate_nonlinear(&nl, &input, &x0, &mut |_, x| states.push(*x))?;
+    let mut keep = |_: usize, x: &State| states.push(*x);
+    let solver_stats = match &nl {
+        None => run.solver.integrate(&model, &input, &x0, &mut keep)?,
+        Some(nl) => run.solver.integrate_nonlinear(nl, &input, &x0, &mut keep)?,
+    };
     if let Some(k) = states.iter().position(|x| !x.iter().all(|v| v.is_finite())) {
         return Err(BusdynError::Numerical {
-            what: run.solver.kind.resolve(true).name().into(),
+            what: run.solver.kind.resolve(nl.is_some()).name().into(),
             message: format!("non-finite state at t = {} s", k as f64 * run.dt_s),
         });
     }
-    let response = Response::from_nonlinear_states(&nl, &input, &states, run.speed_m_s());
-    Ok(Simulation {
+    Ok(Integrated {
         model,
         run: *run,
-        response,
+        input,
+        states,
         solver_stats,
-        nonlinear: Some(nl),
+        nonlinear: nl,
     })
 }

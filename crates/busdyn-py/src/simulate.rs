@@ -5,11 +5,13 @@
 use std::sync::OnceLock;
 
 use busdyn_core::assessment::RunMetrics;
+use busdyn_core::model::NQ;
 use busdyn_core::nonlinear::NonlinearSummary;
-use busdyn_core::run::{InitialState, Simulation};
+use busdyn_core::run::{InitialState, Integrated, Simulation};
 use busdyn_core::solver::{SolverConfig, SolverKind};
-use busdyn_core::{RunConfig, simulate_nonlinear};
-use numpy::{PyArray1, PyArray2};
+use busdyn_core::{RunConfig, integrate};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -87,10 +89,10 @@ pub fn simulate(
         front_start,
     )?;
     let road_description = road.describe();
-    let sim = py
-        .detach(move || simulate_nonlinear(&p, &nl, &road.profile, &run))
+    let run = py
+        .detach(move || integrate(&p, &nl, &road.profile, &run))
         .py()?;
-    Ok(PySimulation::new(sim, road_description))
+    Ok(PySimulation::new(run, road_description))
 }
 
 /// The result of `simulate`: every time history as a numpy array by CSV column name
@@ -99,36 +101,58 @@ pub fn simulate(
 ///
 /// It behaves as a read-only mapping from column name to a fresh array copy, so
 /// `pandas.DataFrame(result.to_dict())` gives the CLI's CSV table.
+///
+/// Lazy: `simulate` only integrates; the state, time and road views come straight from the
+/// integration, and the derived outputs (accelerations, loads, deflections, forces, energy)
+/// and the metrics are computed once, on first use, with the GIL released.
 #[pyclass(name = "Simulation", module = "busdyn", frozen)]
 pub struct PySimulation {
-    /// The core result.
-    pub sim: Simulation,
+    /// The integrated run.
+    run: Integrated,
     /// The road's one-line description.
     pub road_description: String,
+    /// Every output of the run, once one is asked for.
+    sim: OnceLock<Simulation>,
     /// The run's metrics, once computed.
     metrics: OnceLock<busdyn_core::Result<RunMetrics>>,
 }
 
 impl PySimulation {
-    /// Wrap a core result.
-    pub fn new(sim: Simulation, road_description: String) -> Self {
+    /// Wrap an integrated run.
+    pub fn new(run: Integrated, road_description: String) -> Self {
         Self {
-            sim,
+            run,
             road_description,
+            sim: OnceLock::new(),
             metrics: OnceLock::new(),
         }
     }
 
-    fn column(&self, name: &str) -> Option<&[f64]> {
-        self.sim.response.column(name)
+    /// Every output of the run, computed on first use with the GIL released.
+    fn sim(&self, py: Python<'_>) -> &Simulation {
+        // Computed outside any lock: two threads may both compute it (the same value), but
+        // no thread ever waits for the cache while holding the GIL.
+        if self.sim.get().is_none() {
+            let s = py.detach(|| self.run.simulation());
+            let _ = self.sim.set(s);
+        }
+        self.sim.get().expect("set above")
+    }
+
+    fn column(&self, py: Python<'_>, name: &str) -> Option<&[f64]> {
+        self.sim(py).response.column(name)
+    }
+
+    /// Components `offset..offset + k` of every state as an (n_samples, k) array.
+    fn states<'py>(&self, py: Python<'py>, offset: usize, k: usize) -> Bound<'py, PyArray2<f64>> {
+        let x = &self.run.states;
+        Array2::from_shape_fn((x.len(), k), |(i, j)| x[i][offset + j]).into_pyarray(py)
     }
 
     /// The core's [`RunMetrics`] of this run, computed on first use with the GIL released.
     fn run_metrics(&self, py: Python<'_>) -> PyResult<&RunMetrics> {
-        // Computed outside any lock: two threads may both compute it (the same value), but
-        // no thread ever waits for the cache while holding the GIL.
         if self.metrics.get().is_none() {
-            let sim = &self.sim;
+            let sim = self.sim(py);
             let m = py.detach(|| RunMetrics::of_response(&sim.model, &sim.run, &sim.response));
             let _ = self.metrics.set(m);
         }
@@ -141,8 +165,8 @@ impl PySimulation {
 impl PySimulation {
     /// Column names in the CLI's CSV order (`t_s`, `road_front_m`, ..., `acc_driver_m_s2`, ...).
     #[getter]
-    fn columns(&self) -> Vec<String> {
-        self.sim
+    fn columns(&self, py: Python<'_>) -> Vec<String> {
+        self.sim(py)
             .response
             .columns()
             .into_iter()
@@ -151,13 +175,13 @@ impl PySimulation {
     }
 
     /// Column names (as `columns`).
-    fn keys(&self) -> Vec<String> {
-        self.columns()
+    fn keys(&self, py: Python<'_>) -> Vec<String> {
+        self.columns(py)
     }
 
     /// `(name, array)` pairs for every column.
     fn items<'py>(&self, py: Python<'py>) -> Vec<(String, Bound<'py, PyArray1<f64>>)> {
-        self.sim
+        self.sim(py)
             .response
             .columns()
             .into_iter()
@@ -167,7 +191,7 @@ impl PySimulation {
 
     /// Every column as a fresh array, in column order.
     fn values<'py>(&self, py: Python<'py>) -> Vec<Bound<'py, PyArray1<f64>>> {
-        self.sim
+        self.sim(py)
             .response
             .columns()
             .into_iter()
@@ -178,102 +202,97 @@ impl PySimulation {
     /// Every column as a dict `{name: array}` (what `pandas.DataFrame` takes).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        for c in self.sim.response.columns() {
+        for c in self.sim(py).response.columns() {
             d.set_item(c.name, array1(py, c.values))?;
         }
         Ok(d)
     }
 
     fn __getitem__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        self.column(name).map(|v| array1(py, v)).ok_or_else(|| {
+        self.column(py, name).map(|v| array1(py, v)).ok_or_else(|| {
             PyKeyError::new_err(format!(
                 "no column {name:?}; the columns are {}",
-                self.columns().join(", ")
+                self.columns(py).join(", ")
             ))
         })
     }
 
-    fn __contains__(&self, name: &Bound<'_, PyAny>) -> bool {
+    fn __contains__(&self, py: Python<'_>, name: &Bound<'_, PyAny>) -> bool {
         name.extract::<&str>()
-            .is_ok_and(|n| self.column(n).is_some())
+            .is_ok_and(|n| self.column(py, n).is_some())
     }
 
     fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        let names = PyList::new(py, self.columns())?;
+        let names = PyList::new(py, self.columns(py))?;
         Ok(names.as_any().try_iter()?.into_any().unbind())
     }
 
-    fn __len__(&self) -> usize {
-        self.sim.response.columns().len()
+    fn __len__(&self, py: Python<'_>) -> usize {
+        self.sim(py).response.columns().len()
     }
 
     /// Number of time samples.
     #[getter]
     fn n_samples(&self) -> usize {
-        self.sim.response.len()
+        self.run.states.len()
     }
 
     /// Time, s (the `t_s` column).
     #[getter]
     fn t<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        array1(py, &self.sim.response.t_s)
+        let h = self.run.input.step_s;
+        let t: Vec<f64> = (0..self.run.states.len()).map(|k| k as f64 * h).collect();
+        array1(py, &t)
     }
 
     /// State history x = [q, dq/dt], shape (n_samples, 12), in the order of `Model.dof_names()`.
     #[getter]
     fn state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let r = &self.sim.response;
-        let cols: Vec<&[f64]> = r
-            .displacement
-            .iter()
-            .chain(r.velocity.iter())
-            .map(|v| v.as_slice())
-            .collect();
-        stack_columns(py, &cols)
+        self.states(py, 0, 2 * NQ)
     }
 
     /// Displacements q, shape (n_samples, 6), m (pitch in rad).
     #[getter]
     fn displacement<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        stack_vecs(py, &self.sim.response.displacement)
+        self.states(py, 0, NQ)
     }
 
     /// Velocities dq/dt, shape (n_samples, 6), m/s (pitch rate in rad/s).
     #[getter]
     fn velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        stack_vecs(py, &self.sim.response.velocity)
+        self.states(py, NQ, NQ)
     }
 
     /// Accelerations, shape (n_samples, 6), m/s^2 (pitch in rad/s^2).
     #[getter]
     fn acceleration<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        stack_vecs(py, &self.sim.response.acceleration)
+        stack_vecs(py, &self.sim(py).response.acceleration)
     }
 
     /// Road elevation under the (front, rear) wheel, shape (n_samples, 2), m — the input u.
     #[getter]
     fn road<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let r = &self.sim.response.road_m;
-        stack_columns(py, &[&r[0], &r[1]])
+        let u = &self.run.input.samples[..self.run.states.len()];
+        Array2::from_shape_fn((u.len(), 2), |(i, j)| u[i][j]).into_pyarray(py)
     }
 
     /// Total tyre loads (front, rear), shape (n_samples, 2), N.
     #[getter]
     fn tyre_load<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let r = &self.sim.response.tyre_load_n;
+        let r = &self.sim(py).response.tyre_load_n;
         stack_columns(py, &[&r[0], &r[1]])
     }
 
     /// The driver's vertical acceleration, m/s^2 (the `acc_driver_m_s2` column).
     #[getter]
     fn acc_driver<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        array1(py, self.sim.response.driver_acceleration())
+        array1(py, self.sim(py).response.driver_acceleration())
     }
 
     /// Static tyre loads (front, rear), N.
     #[getter]
     fn static_loads(&self) -> (f64, f64) {
-        let s = self.sim.model.static_loads;
+        let s = self.run.model.static_loads;
         (s[0], s[1])
     }
 
@@ -281,7 +300,7 @@ impl PySimulation {
     #[getter]
     fn params(&self) -> PyParams {
         PyParams {
-            inner: self.sim.model.params,
+            inner: self.run.model.params,
         }
     }
 
@@ -289,50 +308,50 @@ impl PySimulation {
     #[getter]
     fn model(&self) -> PyModel {
         PyModel {
-            inner: self.sim.model.clone(),
+            inner: self.run.model.clone(),
         }
     }
 
     /// Forward speed, km/h.
     #[getter]
     fn speed_kmh(&self) -> f64 {
-        self.sim.run.speed_kmh
+        self.run.run.speed_kmh
     }
 
     /// Duration, s.
     #[getter]
     fn duration(&self) -> f64 {
-        self.sim.run.duration_s
+        self.run.run.duration_s
     }
 
     /// Output step, s.
     #[getter]
     fn dt(&self) -> f64 {
-        self.sim.run.dt_s
+        self.run.run.dt_s
     }
 
     /// Sample rate 1/dt, Hz.
     #[getter]
     fn fs(&self) -> f64 {
-        1.0 / self.sim.run.dt_s
+        1.0 / self.run.run.dt_s
     }
 
     /// The method that integrated the run (`exact`, `rk4` or `dopri5`; `auto` resolved).
     #[getter]
     fn solver(&self) -> &'static str {
-        self.sim.solver_used().name()
+        self.run.solver_used().name()
     }
 
     /// The initial state (`zero` or `equilibrium`).
     #[getter]
     fn initial(&self) -> &'static str {
-        self.sim.run.initial.name()
+        self.run.run.initial.name()
     }
 
     /// Solver work counters: `rhs_evaluations`, `accepted_steps`, `rejected_steps`.
     #[getter]
     fn solver_stats<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let s = self.sim.solver_stats;
+        let s = self.run.solver_stats;
         let d = PyDict::new(py);
         d.set_item("rhs_evaluations", s.rhs_evaluations)?;
         d.set_item("accepted_steps", s.accepted_steps)?;
@@ -355,7 +374,7 @@ impl PySimulation {
     /// stop impacts), and per axle (`front`, `rear`) the damper force extremes and r.m.s. (N)
     /// and the largest extension and compression (m). None for a linear run.
     fn nonlinear_summary<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
-        NonlinearSummary::of(&self.sim)
+        NonlinearSummary::of(self.sim(py))
             .map(|s| crate::metrics::to_py(py, &s))
             .transpose()
     }
@@ -373,13 +392,13 @@ impl PySimulation {
     }
 
     fn __repr__(&self) -> String {
-        let r = &self.sim.run;
+        let r = &self.run.run;
         format!(
             "busdyn.Simulation({} km/h, {} s, dt {} s, {} samples, solver {}, road: {})",
             r.speed_kmh,
             r.duration_s,
             r.dt_s,
-            self.sim.response.len(),
+            self.run.states.len(),
             r.solver.kind,
             self.road_description
         )

@@ -252,7 +252,11 @@ mod tests {
             .find(|f| f.stem == "aw_replicates")
             .expect("the a_w map");
         assert_eq!(aw.panels.len(), 2);
-        let means: Vec<f64> = r.points.iter().map(|p| p.metric("aw_m_s2").unwrap().mean).collect();
+        let means: Vec<f64> = r
+            .points
+            .iter()
+            .map(|p| p.metric("aw_m_s2").unwrap().mean)
+            .collect();
         let widths: Vec<f64> = r
             .points
             .iter()
