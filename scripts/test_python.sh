@@ -2,7 +2,8 @@
 # The Python package's tests, from nothing but python3 and cargo: a fresh virtual environment
 # (default .venv in the repository; override with BUSDYN_VENV=DIR or the first argument), the
 # build and test tools from PyPI, the busdyn wheel built in release mode and installed into it,
-# the busdyn CLI (release) for the parity tests, then mypy --strict, stubtest, pytest on tests/
+# the busdyn CLI (release) for the parity tests, then black --check, mypy --strict, stubtest,
+# pytest on tests/
 # and the package's doctests, and finally the wheel on its own in a second environment without
 # cargo or rustc (scripts/test_wheel.sh).
 #
@@ -32,7 +33,7 @@ rm -rf "$venv"
 "$python" -m venv "$venv"
 py="$venv/bin/python"
 "$py" -m pip install --quiet --disable-pip-version-check \
-    "maturin>=1.16,<2" numpy pytest scipy mypy "dask[distributed]" pyarrow html5lib
+    "maturin>=1.16,<2" numpy pytest scipy mypy black "dask[distributed]" pyarrow html5lib
 
 echo "== busdyn wheel (maturin, release)"
 wheels="$root/target/wheels-test"
@@ -47,6 +48,8 @@ target_dir="${CARGO_TARGET_DIR:-target}"
 case "$target_dir" in /*) ;; *) target_dir="$root/$target_dir" ;; esac
 export BUSDYN_CLI="$target_dir/release/busdyn"
 
+echo "== black --check (python/, tests/, benches/)"
+"$py" -m black --check --quiet python tests benches
 echo "== mypy --strict (python/ and tests/)"
 "$py" -m mypy
 echo "== stubtest (busdyn/_core.pyi against the built extension)"

@@ -277,7 +277,11 @@ fn csv_columns(path: &PathBuf) -> Vec<(String, Vec<f64>)> {
     let mut lines = text.lines().filter(|l| !l.starts_with('#'));
     let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
     let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect())
+        .map(|l| {
+            l.split(',')
+                .map(|v| v.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
         .collect();
     header
         .into_iter()
@@ -310,12 +314,20 @@ fn replicated_sweeps_summarise_the_plain_sweeps_of_their_seeds_and_map_them() {
     let maps = tmp("replicate-maps");
     let mut args = vec!["sweep", "--replicates", "3", "--threads", "2"];
     args.extend(common);
-    args.extend(["--out", rep.to_str().unwrap(), "--plot", maps.to_str().unwrap()]);
+    args.extend([
+        "--out",
+        rep.to_str().unwrap(),
+        "--plot",
+        maps.to_str().unwrap(),
+    ]);
     let o = busdyn(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let s = stdout(&o);
     assert!(s.contains("Student t = 4.303, 2 dof"), "{s}");
-    assert!(s.contains("Fig. 9 grid - a_w [m/s²], mean ± 95 % half-width"), "{s}");
+    assert!(
+        s.contains("Fig. 9 grid - a_w [m/s²], mean ± 95 % half-width"),
+        "{s}"
+    );
     let seeds: Vec<String> = s
         .lines()
         .find_map(|l| l.split("; seeds ").nth(1))
@@ -354,16 +366,27 @@ fn replicated_sweeps_summarise_the_plain_sweeps_of_their_seeds_and_map_them() {
             let sd = (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / 2.0).sqrt();
             let h = 4.303 * sd / 3f64.sqrt();
             let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol * b.abs().max(1e-12);
-            assert!(close(mean[k], m, 1e-12), "{metric}[{k}]: {} vs {m}", mean[k]);
+            assert!(
+                close(mean[k], m, 1e-12),
+                "{metric}[{k}]: {} vs {m}",
+                mean[k]
+            );
             assert!(close(std[k], sd, 1e-9), "{metric}[{k}]: {} vs {sd}", std[k]);
             // 4.303 is the table's rounding of 4.302653.
-            assert!(close(hi[k] - m, h, 1e-4) && close(m - lo[k], h, 1e-4), "{metric}[{k}]");
+            assert!(
+                close(hi[k] - m, h, 1e-4) && close(m - lo[k], h, 1e-4),
+                "{metric}[{k}]"
+            );
         }
     }
     for stem in ["aw", "dlc_front", "dlc_rear", "cf_front", "cf_rear"] {
         let f = maps.join(format!("{stem}_replicates.svg"));
         let svg = std::fs::read_to_string(&f).unwrap_or_default();
-        assert!(svg.contains("mean of 3 road realisations"), "{}", f.display());
+        assert!(
+            svg.contains("mean of 3 road realisations"),
+            "{}",
+            f.display()
+        );
         assert!(maps.join(format!("{stem}_replicates.png")).exists());
     }
 
@@ -383,7 +406,13 @@ fn replicated_sweeps_summarise_the_plain_sweeps_of_their_seeds_and_map_them() {
             .success()
     );
     assert_fails(
-        &["sweep", "--replicates", "3", "--road", road.to_str().unwrap()],
+        &[
+            "sweep",
+            "--replicates",
+            "3",
+            "--road",
+            road.to_str().unwrap(),
+        ],
         &["measured", "synthetic road"],
     );
     assert_fails(
