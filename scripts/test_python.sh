@@ -3,9 +3,8 @@
 # (default .venv in the repository; override with BUSDYN_VENV=DIR or the first argument), the
 # build and test tools from PyPI, the busdyn wheel built in release mode and installed into it,
 # the busdyn CLI (release) for the parity tests, then black --check, mypy --strict, stubtest,
-# pytest on tests/
-# and the package's doctests, and finally the wheel on its own in a second environment without
-# cargo or rustc (scripts/test_wheel.sh).
+# pytest on tests/ and the package's doctests, and finally the wheel on its own in a second
+# environment without cargo or rustc (scripts/test_wheel.sh).
 #
 # Environment: PYTHON (interpreter for the venv, default python3), BUSDYN_VENV (venv folder).
 # Any extra arguments after the venv folder are passed to pytest.
