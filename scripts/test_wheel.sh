@@ -2,7 +2,7 @@
 # The wheel on its own: install WHEEL into a fresh virtual environment whose PATH has no cargo
 # and no rustc, then check that it carries the command line and the module, and that
 # `busdyn sweep` from the wheel gives the same CSV (byte for byte) and the same printed tables as
-# the cargo-built binary CLI.
+# the cargo-built binary CLI, and stops on Ctrl-C as the binary does.
 #
 # Usage: scripts/test_wheel.sh WHEEL CLI   (CLI: the cargo-built busdyn binary)
 set -euo pipefail
@@ -56,6 +56,24 @@ code=$?
 set -e
 [ "$code" -eq 2 ] || fail "busdyn simulate --speed -5 exited $code, not 2"
 [ ! -s out.txt ] && grep -q "invalid speed" err.txt || fail "error not on stderr"
+# Ctrl-C (SIGINT to the job's process group) stops a long sweep as it stops the binary
+# (hardening.rs, ctrl_c_stops_a_sweep_cleanly): exit code 130, "busdyn: interrupted" on stderr,
+# no partial CSV, within seconds. Job control (`set -m`) gives the job SIGINT as a terminal
+# would: without it a script's `&` starts the job with SIGINT ignored, and Python keeps that.
+set -m
+run busdyn sweep --threads 2 --steps 200 --out interrupted.csv >interrupted.txt 2>interrupted.err &
+pid=$!
+set +m
+sleep 1
+t0=$(date +%s)
+kill -INT -- "-$pid"
+status=0
+wait "$pid" || status=$?
+t1=$(date +%s)
+[ "$status" -eq 130 ] || fail "busdyn sweep stopped by SIGINT exited $status, not 130"
+grep -q "^busdyn: interrupted" interrupted.err || fail "no 'busdyn: interrupted' after SIGINT"
+[ ! -e interrupted.csv ] || fail "the interrupted sweep wrote its CSV"
+[ $((t1 - t0)) -le 5 ] || fail "busdyn sweep took $((t1 - t0)) s to stop after SIGINT"
 run busdyn road generate | head -1 >/dev/null
 run "$work/venv/bin/python" -c "
 import busdyn
@@ -63,4 +81,4 @@ m = busdyn.simulate().metrics()
 assert m['front_axle_load']['dlc'] > 0, m
 print(f'import busdyn: a_w {m[\"comfort\"][\"aw\"]:.4f} m/s^2')
 "
-echo "test_wheel.sh: the wheel carries the CLI and the module; sweep CSV byte-identical"
+echo "test_wheel.sh: the wheel carries the CLI and the module; sweep CSV byte-identical; Ctrl-C ok"

@@ -94,8 +94,9 @@ pub struct Traffic {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Pavement {
-    /// IRI at the start of the analysis, m/km. (Once busdyn computes a road's IRI this may come
-    /// from the simulated road.)
+    /// IRI at the start of the analysis, m/km: an input. For a measured profile,
+    /// `busdyn road info FILE` prints its IRI (ASTM E1926); `assess` does not compute it from
+    /// the road it simulates.
     pub initial_iri_m_km: f64,
     /// Adjusted structural number SNPK (> 0; HDM-4 uses at least 1.5).
     pub snpk: f64,

@@ -59,9 +59,11 @@ pub fn open_input(path: &Path, limit: u64) -> Result<File> {
     if !ft.is_file() && !is_fifo(&ft) {
         return Err(refused(
             path,
-            "is a device or socket, not a regular file or pipe (busdyn reads files of at most \
-             1 GiB)"
-                .into(),
+            format!(
+                "is a device or socket, not a regular file or pipe (busdyn reads at most {} GiB \
+                 from a file or pipe)",
+                limit as f64 / (1u64 << 30) as f64
+            ),
         ));
     }
     File::open(path).map_err(|e| io_error("read", path, &e))

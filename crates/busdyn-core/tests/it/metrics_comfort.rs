@@ -159,8 +159,9 @@ fn multisine(fs: f64, t: f64, f_lo: f64, f_hi: f64, seed: u64) -> Vec<f64> {
 #[test]
 fn time_domain_and_frequency_domain_aw_agree_on_band_limited_signals() {
     // A 60 s, 1 kHz record with content in 0.5–40 Hz (a bus response's range). The time-domain
-    // route is the causal digital filter from rest; the frequency-domain route the exact analog
-    // |W|² on the FFT grid. Measured: ≤ 0.06 % at 1 kHz, 0.22 % at 250 Hz; 0.5 % is asserted.
+    // route is the causal digital filter, starting in the steady state of the record's mean; the
+    // frequency-domain route the exact analog |W|² on the FFT grid. Measured: ≤ 0.06 % at 1 kHz,
+    // 0.22 % at 250 Hz; 0.5 % is asserted.
     for (w, seed) in [
         (Weighting::Wk, 1u64),
         (Weighting::Wd, 2),
@@ -234,9 +235,10 @@ fn comfort_metrics_of_a_steady_sine() {
     let aw = Weighting::Wk.magnitude(4.0) / SQRT_2;
     assert!(rel(m.aw, aw) < 2e-3, "{} vs {aw}", m.aw);
     assert!(rel(m.aw_freq, aw) < 1e-3, "{} vs {aw}", m.aw_freq);
-    // The filter starts from rest, so the weighted signal overshoots in its first second (the
-    // 0.4 Hz high-pass rings): the record's crest factor is a little above √2 (1.45 here), and
-    // exactly √2 once the start is dropped.
+    // The filter starts in the steady state of the record's mean (0 for these whole periods, so
+    // at rest), and the sine starts abruptly, so the weighted signal overshoots in its first
+    // second (the 0.4 Hz high-pass rings): the record's crest factor is a little above √2 (1.45
+    // here), and exactly √2 once the start is dropped.
     let cf = m.crest_factor.unwrap();
     assert!(cf > SQRT_2 && cf < 1.05 * SQRT_2, "CF {cf}");
     assert!(rel(m.mtvv_ratio.unwrap(), 1.0) < 0.01);

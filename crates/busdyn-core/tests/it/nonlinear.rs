@@ -355,7 +355,8 @@ fn stops_balance_energy_and_count_impacts() {
 
 #[test]
 fn linear_and_nonlinear_compared_on_the_default_road_and_the_pothole() {
-    // The table in the README. When no wheel leaves the road, lift-off changes nothing: the
+    // The table in docs/nonlinear.md (its pothole case: class D, seed 7, pothole at 100 m; see
+    // `common::pothole_road`). When no wheel leaves the road, lift-off changes nothing: the
     // unilateral model then equals the linear one to the solver's tolerance.
     let p = BusParams::ik301();
     let lift = Nonlinear {

@@ -238,7 +238,7 @@ fn format_is_chosen_by_content() {
 }
 
 #[test]
-fn files_are_read_by_content_and_only_when_regular() {
+fn files_are_read_by_content_from_regular_files_and_pipes_only() {
     let dir = std::env::temp_dir().join(format!("busdyn-road-files-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let write = |name: &str, text: &str| {
