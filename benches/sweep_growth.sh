@@ -32,6 +32,12 @@ for threads in 1 2; do
         measure "grid ${steps}x${steps} = $((steps * steps)) cases, 7 s runs" "$threads" --steps "$steps"
     done
 done
+# The largest grid again with every row streamed into a CSV file (chunks of 4096 cases).
+out_dir="$(mktemp -d)"
+for threads in 1 2; do
+    measure "grid 317x317 = 100489 cases, 7 s runs, --out CSV" "$threads" --steps 317 --out "$out_dir/rows.csv"
+done
+rm -rf "$out_dir"
 # Duration: a class-A road long enough for 1000 s at 80 km/h (22.2 km), 5 x 5 grid.
 for threads in 1 2; do
     for dur in 10 100 1000; do

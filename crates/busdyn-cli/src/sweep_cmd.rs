@@ -5,8 +5,8 @@ use std::path::PathBuf;
 use busdyn_core::assessment::RunMetrics;
 use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
-    Axis, ColumnData, PaperGrid, SweepControl, SweepMethod, SweepResult, SweepSpec, Target,
-    heat_maps, paper_axes, resolve_threads, run_nonlinear_sweep,
+    Axis, ColumnData, PaperGrid, ROWS_SHOWN, SweepControl, SweepDigest, SweepMethod, SweepResult,
+    SweepSpec, Target, heat_maps, paper_axes, resolve_threads, run_sweep_chunked,
 };
 use busdyn_core::{Result, defaults, paper};
 use clap::Args;
@@ -98,21 +98,56 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
             b.inc(1);
         }
     };
+    let control = SweepControl {
+        progress: Some(&tick),
+        cancel: Some(crate::interrupt_flag()),
+    };
     let started = std::time::Instant::now();
-    let result = run_nonlinear_sweep(
-        &spec,
-        &vehicle.nonlinear,
-        threads,
-        SweepControl {
-            progress: Some(&tick),
-            cancel: Some(crate::interrupt_flag()),
-        },
-    );
+    // A grid of one chunk is kept whole (the paper's grids print every case); a larger one
+    // streams its rows into --out chunk by chunk and keeps only what the tables and figures
+    // need, so memory does not grow with the grid.
+    let chunk = defaults::SWEEP_CHUNK_CASES;
+    let mut whole: Option<SweepResult> = None;
+    let mut digest = SweepDigest::new(&spec.axes, a.plot.is_some());
+    let comment = format!("busdyn sweep: road: {road_label}");
+    let mut run_all = |mut csv: Option<&mut dyn std::io::Write>| -> Result<()> {
+        let mut first = true;
+        run_sweep_chunked(
+            &spec,
+            &vehicle.nonlinear,
+            threads,
+            chunk,
+            control,
+            &mut |part| {
+                if let Some(w) = csv.as_deref_mut() {
+                    let cols = part.columns();
+                    if first {
+                        csv_out::write_table(w, &comment, &cols)?;
+                    } else {
+                        csv_out::write_table_rows(w, &cols)?;
+                    }
+                }
+                first = false;
+                if total <= chunk {
+                    whole = Some(part);
+                } else {
+                    digest.take(part);
+                }
+                Ok(())
+            },
+        )
+    };
+    // Files before the long tables: a reader that stops early must not cost the files.
+    let ran = match &a.out {
+        Some(path) => io::write_file(path, |w| run_all(Some(w))),
+        None => run_all(None),
+    };
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let result = result?;
+    ran?;
     let secs = started.elapsed().as_secs_f64();
+    let result = whole.unwrap_or_else(|| digest.kept());
     writeln!(
         out,
         "busdyn sweep: {total} cases on {} thread(s) in {secs:.3} s ({:.0} runs/s)",
@@ -144,27 +179,24 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
             .resolve(!vehicle.is_linear() || varies_nonlinear(&spec.axes))
     )?;
     writeln!(out)?;
-    // Files before the long tables: a reader that stops early must not cost the files.
-    if let Some(path) = &a.out {
-        let comment = format!("busdyn sweep: road: {road_label}");
-        io::write_file(path, |w| {
-            csv_out::write_table(w, &comment, &result.columns())
-        })?;
-    }
     if let Some(dir) = &a.plot {
-        crate::sweep_plots::write(&spec, &result, &road_label, dir, out)?;
+        let maps = if total <= chunk {
+            busdyn_report::heat_maps(&result, &road_label)?
+        } else {
+            busdyn_report::heat_maps_of(
+                &spec.axes,
+                &|m, c| digest.mapped_value(m, c).unwrap_or(f64::NAN),
+                &road_label,
+            )?
+        };
+        crate::sweep_plots::write(&spec, &result, maps, &road_label, dir, out)?;
     }
     match PaperGrid::of(&result) {
         Some(g) => print_paper_study(out, &g)?,
-        None => print_rows(out, &result)?,
+        None => print_rows(out, &result, total)?,
     }
     if let Some(path) = &a.out {
-        writeln!(
-            out,
-            "\nwrote {} rows to {}",
-            result.cases.len(),
-            path.display()
-        )?;
+        writeln!(out, "\nwrote {total} rows to {}", path.display())?;
     }
     Ok(())
 }
@@ -288,7 +320,8 @@ fn print_paper_study(out: &mut Out, g: &PaperGrid) -> Result<()> {
     Ok(())
 }
 
-fn print_rows(out: &mut Out, r: &SweepResult) -> Result<()> {
+/// The headline columns of the first [`ROWS_SHOWN`] of `n_rows` rows (`r` holds at least those).
+fn print_rows(out: &mut Out, r: &SweepResult, n_rows: usize) -> Result<()> {
     let cols = r.columns();
     let keep = |n: &str| {
         r.axes.iter().any(|a| a.column_name() == n)
@@ -304,7 +337,7 @@ fn print_rows(out: &mut Out, r: &SweepResult) -> Result<()> {
             || busdyn_core::sweep::EVENT_COLUMNS_SHOWN.contains(&n)
     };
     let shown: Vec<&(String, ColumnData)> = cols.iter().filter(|(n, _)| keep(n)).collect();
-    print_row_table(out, &shown, r.cases.len())
+    print_row_table(out, &shown, n_rows)
 }
 
 /// The columns `shown` as a table of their first 200 rows (`n_rows` in all; the rest is in
@@ -327,7 +360,7 @@ pub(crate) fn print_row_table(
         write!(out, "  {:>w$}", col.0, w = width(col))?;
     }
     writeln!(out)?;
-    let limit = 200;
+    let limit = ROWS_SHOWN;
     for i in 0..n_rows.min(limit) {
         for col in shown {
             let w = width(col);

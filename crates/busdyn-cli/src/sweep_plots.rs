@@ -12,15 +12,16 @@ use crate::out::Out;
 
 pub use busdyn_report::{plot_error, write_figure};
 
-/// Write the figures of a sweep into `dir` (SVG and PNG each) and list them.
+/// Write the figures of a sweep into `dir` (SVG and PNG each) and list them: its heat `maps`
+/// and the overlays of the paper's lines through nominal, re-simulated from `result`'s cases.
 pub fn write(
     spec: &SweepSpec,
     result: &SweepResult,
+    maps: busdyn_report::HeatMaps,
     road_label: &str,
     dir: &Path,
     out: &mut Out,
 ) -> Result<()> {
-    let maps = busdyn_report::heat_maps(result, road_label)?;
     if let Some(why) = maps.skipped {
         writeln!(out, "--plot: {why}; none written")?;
     }

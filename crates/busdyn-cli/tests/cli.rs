@@ -422,6 +422,82 @@ fn replicated_sweeps_summarise_the_plain_sweeps_of_their_seeds_and_map_them() {
     assert_fails(&["sweep", "--replicates", "1"], &["--replicates", "2 to"]);
 }
 
+// A grid larger than one chunk (busdyn_core::defaults::SWEEP_CHUNK_CASES = 4096 cases) streams
+// its rows into --out: one header, every case once and in order, each row the same numbers as
+// a one-case sweep of its own stiffness and damping; the paper's tables (lines through nominal)
+// and the heat maps still come out, from what the sweep kept.
+#[test]
+fn a_grid_larger_than_a_chunk_streams_its_rows_and_keeps_its_tables_and_maps() {
+    let big = tmp("streamed.csv");
+    let maps = tmp("streamed-maps");
+    let o = busdyn(&[
+        "sweep",
+        "--steps",
+        "71",
+        "--duration",
+        "1",
+        "--threads",
+        "2",
+        "--out",
+        big.to_str().unwrap(),
+        "--plot",
+        maps.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    assert!(
+        s.contains("5041 cases") && s.contains("wrote 5041 rows"),
+        "{s}"
+    );
+    let text = std::fs::read_to_string(&big).unwrap();
+    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    assert_eq!(lines.len(), 5042);
+    assert_eq!(text.lines().filter(|l| l.starts_with("case,")).count(), 1);
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let rows: Vec<Vec<&str>> = lines[1..].iter().map(|l| l.split(',').collect()).collect();
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r[0].parse::<f64>().unwrap(), k as f64);
+    }
+    let (si, di, aw) = (col("stiffness_pct"), col("damping_pct"), col("aw_m_s2"));
+    let pct = |r: &Vec<&str>, j: usize| r[j].parse::<f64>().unwrap();
+    // First chunk, last chunk, and the line through nominal damping at -50 % stiffness.
+    let probe = |r: &Vec<&str>| pct(r, di) == 0.0 && pct(r, si) == -50.0;
+    let nominal_line = rows.iter().find(|r| probe(r)).expect("(-50 %, 0 %)");
+    for r in [&rows[1], &rows[4500], nominal_line] {
+        let one = tmp("one-case.csv");
+        let (sv, dv) = (format!("{}", pct(r, si)), format!("{}", pct(r, di)));
+        let o = busdyn(&[
+            "sweep",
+            "--vary",
+            &format!("stiffness={sv}"),
+            "--vary",
+            &format!("damping={dv}"),
+            "--duration",
+            "1",
+            "--out",
+            one.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let t = std::fs::read_to_string(&one).unwrap();
+        let single: Vec<&str> = t.lines().filter(|l| !l.starts_with('#')).collect();
+        assert_eq!(single[0], lines[0]);
+        let v: Vec<&str> = single[1].split(',').collect();
+        assert_eq!(v[1..], r[1..], "case {}", r[0]);
+    }
+    // Table 4's first row is the -50 % stiffness case at nominal damping.
+    let expect = format!("{:.3}", nominal_line[aw].parse::<f64>().unwrap());
+    let row = s
+        .lines()
+        .skip_while(|l| !l.starts_with("Table 4"))
+        .find(|l| l.trim_start().starts_with("-50.0%"))
+        .expect("Table 4 row");
+    assert!(row.contains(&expect), "{row} vs {expect}");
+    for stem in ["aw", "dlc_front", "dlc_rear", "cf_front", "cf_rear"] {
+        assert!(maps.join(format!("{stem}.svg")).exists(), "{stem}");
+    }
+}
+
 #[test]
 fn bad_sweeps_are_reported() {
     assert_fails(

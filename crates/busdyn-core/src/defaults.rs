@@ -53,6 +53,11 @@ pub const BANDPASS_M: (f64, f64) = (0.74, 44.44);
 /// Grid points per axis of the paper's stiffness × damping study (−50, −25, 0, +25, +50 %).
 pub const SWEEP_STEPS: usize = 5;
 
+/// Cases a command-line sweep runs, writes and drops per chunk: about 7 MB of rows, and a few
+/// seconds of work for the nominal 7 s runs, so the per-chunk set-up (worker pool, roads, wheel
+/// inputs, well under 1 ms) is noise and memory does not grow with the grid.
+pub const SWEEP_CHUNK_CASES: usize = 4096;
+
 /// File `busdyn report` writes when no --out is given.
 pub const REPORT_FILE: &str = "report.html";
 /// Most worker threads a sweep starts (each has its own stack; more than the cores only waits).

@@ -5,7 +5,8 @@
 
 use busdyn_core::Result;
 use busdyn_core::sweep::{
-    AxisValues, PaperGrid, ReplicateResult, SweepResult, SweptMetric, heat_maps as mapped_metrics,
+    Axis, AxisValues, ReplicateResult, SweepResult, SweptMetric, heat_maps as mapped_metrics,
+    paper_axes_of,
 };
 use busdyn_plot::{Field, HeatMap, HeatPanel};
 
@@ -31,16 +32,16 @@ struct Grid {
 impl Grid {
     /// The paper's stiffness × damping grid in % of nominal, or any grid of exactly two
     /// numeric axes; otherwise why it cannot be mapped.
-    fn of(result: &SweepResult) -> std::result::Result<Self, &'static str> {
-        if let Some(g) = PaperGrid::of(result) {
+    fn of(axes: &[Axis]) -> std::result::Result<Self, &'static str> {
+        if let Some((stiffness, damping)) = paper_axes_of(axes) {
             return Ok(Self {
-                x: g.stiffness.to_vec(),
-                y: g.damping.to_vec(),
+                x: stiffness.to_vec(),
+                y: damping.to_vec(),
                 x_label: "stiffness c_fa, c_ra [% of nominal]".to_string(),
                 y_label: "damping b_fa, b_ra [% of nominal]".to_string(),
             });
         }
-        match result.axes.as_slice() {
+        match axes {
             [a, b] => match (&a.values, &b.values) {
                 (AxisValues::Numbers(va), AxisValues::Numbers(vb)) => Ok(Self {
                     x: va.clone(),
@@ -90,7 +91,21 @@ fn road_subtitle(road_label: &str) -> String {
 /// The heat maps of `result` on the road `road_label`: the paper's stiffness × damping grid in
 /// % of nominal, or any grid of exactly two numeric axes.
 pub fn heat_maps(result: &SweepResult, road_label: &str) -> Result<HeatMaps> {
-    let grid = match Grid::of(result) {
+    heat_maps_of(
+        &result.axes,
+        &|metric, coords| (metric.get)(&result.at(coords).expect("in grid").metrics),
+        road_label,
+    )
+}
+
+/// [`heat_maps`] of a sweep over `axes` whose mapped metrics are `value(metric, coords)` (a
+/// chunked sweep's [`busdyn_core::sweep::SweepDigest`] keeps only these).
+pub fn heat_maps_of(
+    axes: &[Axis],
+    value: &dyn Fn(&SweptMetric, &[usize]) -> f64,
+    road_label: &str,
+) -> Result<HeatMaps> {
+    let grid = match Grid::of(axes) {
         Ok(g) => g,
         Err(why) => {
             return Ok(HeatMaps {
@@ -104,7 +119,7 @@ pub fn heat_maps(result: &SweepResult, road_label: &str) -> Result<HeatMaps> {
         let stem = metric
             .heat_map
             .expect("heat_maps() lists metrics with a map");
-        let z = grid.field(|i, j| (metric.get)(&result.at(&[i, j]).expect("in grid").metrics));
+        let z = grid.field(|i, j| value(metric, &[i, j]));
         let field = Field {
             x: &grid.x,
             y: &grid.y,
@@ -132,7 +147,7 @@ pub fn heat_maps(result: &SweepResult, road_label: &str) -> Result<HeatMaps> {
 /// realisations (left) and the width of its 95 % confidence interval relative to the mean, in %
 /// (right), where the study is still too small to trust the surface.
 pub fn replicate_heat_maps(result: &ReplicateResult, road_label: &str) -> Result<HeatMaps> {
-    let grid = match Grid::of(&result.first) {
+    let grid = match Grid::of(&result.first.axes) {
         Ok(g) => g,
         Err(why) => {
             return Ok(HeatMaps {

@@ -72,14 +72,24 @@ pub fn write_table(
     columns: &[(String, ColumnData)],
 ) -> Result<()> {
     write_comment(w, comment)?;
+    let mut out = csv::Writer::from_writer(&mut *w);
+    out.write_record(columns.iter().map(|(n, _)| n.as_str()))
+        .map_err(csv_err)?;
+    out.flush()
+        .map_err(|e| crate::io::io_error("write", "CSV output".as_ref(), &e))?;
+    drop(out);
+    write_table_rows(w, columns)
+}
+
+/// The rows of a table of numeric and text columns as CSV, without comment or header: the
+/// next chunk of a table begun by [`write_table`] with the same columns.
+pub fn write_table_rows(w: &mut dyn Write, columns: &[(String, ColumnData)]) -> Result<()> {
     let len = |c: &ColumnData| match c {
         ColumnData::Number(v) => v.len(),
         ColumnData::Text(v) => v.len(),
     };
     let n = columns.first().map_or(0, |(_, c)| len(c));
     let mut out = csv::Writer::from_writer(w);
-    out.write_record(columns.iter().map(|(n, _)| n.as_str()))
-        .map_err(csv_err)?;
     let mut row: Vec<String> = Vec::with_capacity(columns.len());
     for i in 0..n {
         row.clear();

@@ -1,10 +1,12 @@
 //! Parameter sweeps (see docs/sweeps.md): a grid over named parameters (scale factors, per cent
 //! changes or absolute values, alone or in the paper's groups), speed, road seed and class, run
 //! in parallel with rayon on a pool of exactly N threads. Each case yields one row of metrics;
-//! time histories live only while their case runs, so memory stays flat as the grid grows, and
-//! the rows come back in grid order whatever the thread count.
+//! time histories live only while their case runs, the rows come back in grid order whatever
+//! the thread count, and [`run_sweep_chunked`] hands them over a chunk at a time so that a
+//! sweep's memory stays bounded as the grid grows.
 
 mod axis;
+mod digest;
 mod metric_table;
 mod paper_grid;
 mod replicates;
@@ -19,8 +21,9 @@ use serde::Serialize;
 
 pub use crate::road::RoadSpec;
 pub use axis::{Axis, AxisValues, GROUPS, Target, ValueMode, axis_names};
+pub use digest::{ROWS_SHOWN, SweepDigest};
 pub use metric_table::{METRICS, SweptMetric, heat_maps, metric};
-pub use paper_grid::{PaperGrid, PaperSlice};
+pub use paper_grid::{PaperGrid, PaperSlice, nominal_index, paper_axes_of};
 pub use replicates::{
     MAX_REPLICATES, MetricSummary, ReplicatePoint, ReplicateResult, replicate_seed,
     run_replicate_points, run_replicates, student_t_975,
@@ -125,8 +128,12 @@ pub struct CaseResult {
 pub struct SweepResult {
     /// The axes, as given.
     pub axes: Vec<Axis>,
-    /// One result per case.
+    /// One result per case, in grid order (all of the grid, a contiguous chunk of it, or the
+    /// cases a caller kept from a chunked sweep).
     pub cases: Vec<CaseResult>,
+    /// Some case of the whole grid runs the nonlinear model, so the table has the event
+    /// columns (decided for the grid, so every chunk of it has the same columns).
+    pub events: bool,
 }
 
 /// A column of a sweep table: numbers or text.
@@ -203,8 +210,8 @@ impl SweepResult {
                 ));
             }
         }
-        // Event columns only when a case ran the nonlinear model: linear tables stay as they were.
-        if self.cases.iter().any(|c| c.metrics.events.is_some()) {
+        // Event columns only when a case runs the nonlinear model: linear tables stay as they were.
+        if self.events {
             for (name, get) in EVENT_COLUMNS {
                 cols.push((
                     name.to_string(),
@@ -222,8 +229,10 @@ impl SweepResult {
             return None;
         }
         let idx = coords.iter().zip(&dims).fold(0, |acc, (c, d)| acc * d + c);
-        // A chunk of a sweep (run_sweep_cases) starts at its first case's index.
-        self.cases.get(idx.checked_sub(self.cases.first()?.index)?)
+        // By grid index: a chunk (run_sweep_cases) or the kept cases of a chunked sweep hold
+        // only some of the grid.
+        let k = self.cases.binary_search_by_key(&idx, |c| c.index).ok()?;
+        self.cases.get(k)
     }
 }
 
@@ -358,36 +367,65 @@ pub fn run_sweep_cases(
     threads: usize,
     control: SweepControl<'_>,
 ) -> Result<SweepResult> {
-    let progress = control.progress;
-    let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
     let plan = Plan::new(spec, nonlinear, threads, cases)?;
-    let results: Vec<Result<CaseResult>> = plan.pool.install(|| {
-        (0..plan.cases.len())
-            .into_par_iter()
-            .map(|index| {
-                if cancelled() {
-                    return Err(BusdynError::Interrupted {
-                        what: "sweep".into(),
-                    });
-                }
-                let r = plan.run_case(spec, index);
-                if let Some(p) = progress {
-                    p();
-                }
-                r
-            })
-            .collect()
-    });
-    if cancelled() {
-        let done = results.iter().filter(|r| r.is_ok()).count();
-        return Err(BusdynError::Interrupted {
-            what: format!("sweep after {done} of {} cases", results.len()),
-        });
+    let events = grid_has_nonlinear_cases(spec, nonlinear);
+    plan.run(spec, control, events, (0, plan.cases.len()))
+}
+
+/// [`run_nonlinear_sweep`] in consecutive chunks of `chunk_cases` cases (grid order), each
+/// handed to `sink` as soon as it is done and dropped before the next starts: the memory a
+/// sweep holds is one chunk's rows whatever the grid's size. The chunks, concatenated, are the
+/// whole sweep's rows (same `index`, values and columns); an error in `sink` or in a case stops
+/// the sweep there.
+pub fn run_sweep_chunked(
+    spec: &SweepSpec,
+    nonlinear: &Nonlinear,
+    threads: usize,
+    chunk_cases: usize,
+    control: SweepControl<'_>,
+    sink: &mut dyn FnMut(SweepResult) -> Result<()>,
+) -> Result<()> {
+    if chunk_cases == 0 {
+        return Err(BusdynError::invalid(
+            "sweep chunk size",
+            chunk_cases,
+            "at least 1 case per chunk",
+        ));
     }
-    let cases = results.into_iter().collect::<Result<Vec<_>>>()?;
-    Ok(SweepResult {
-        axes: spec.axes.clone(),
-        cases,
+    let total = grid_size(&spec.axes);
+    // Checks the whole spec (axes, grid size) before the first chunk runs.
+    Plan::check(spec, nonlinear, threads)?;
+    let events = grid_has_nonlinear_cases(spec, nonlinear);
+    let mut start = 0;
+    while start < total {
+        let end = total.min(start + chunk_cases);
+        let plan = Plan::new(spec, nonlinear, threads, Some(start..end))?;
+        sink(plan.run(spec, control, events, (start, total))?)?;
+        start = end;
+    }
+    Ok(())
+}
+
+/// Whether some case of the grid runs the nonlinear model: the base settings, changed by
+/// every combination of the nonlinear axes' values (the other axes cannot make a case
+/// nonlinear). A combination that cannot be applied is left to the case that uses it to report.
+pub(crate) fn grid_has_nonlinear_cases(spec: &SweepSpec, base: &Nonlinear) -> bool {
+    let axes: Vec<&Axis> = spec
+        .axes
+        .iter()
+        .filter(|a| matches!(a.target, Target::Nonlinear(_)))
+        .collect();
+    let combos: usize = axes.iter().map(|a| a.len()).product();
+    (0..combos).any(|mut k| {
+        let mut nl = base.clone();
+        for a in axes.iter().rev() {
+            let i = k % a.len();
+            k /= a.len();
+            if a.apply_nonlinear(i, base, &mut nl).is_err() {
+                return false;
+            }
+        }
+        !nl.is_linear()
     })
 }
 
@@ -411,24 +449,7 @@ impl Plan {
         threads: usize,
         range: Option<std::ops::Range<usize>>,
     ) -> Result<Self> {
-        if !(1..=MAX_THREADS).contains(&threads) {
-            return Err(BusdynError::invalid(
-                "threads",
-                threads,
-                format!("1 to {MAX_THREADS}"),
-            ));
-        }
-        if spec.axes.is_empty() {
-            return Err(BusdynError::invalid(
-                "sweep axes",
-                "none",
-                "at least one axis",
-            ));
-        }
-        spec.run.validate()?;
-        spec.params.validate()?;
-        nonlinear.validate()?;
-        check_distinct(&spec.axes)?;
+        Self::check(spec, nonlinear, threads)?;
         let total = grid_size(&spec.axes);
         let range = range.unwrap_or(0..total);
         if range.start >= range.end || range.end > total {
@@ -465,6 +486,72 @@ impl Plan {
             pool,
             shared_input,
         })
+    }
+
+    /// Run every case of the plan under `control`, as rows of a sweep with (or without) the
+    /// event columns; `(done_before, total)` place the plan in the whole sweep for the message
+    /// of an interruption.
+    fn run(
+        &self,
+        spec: &SweepSpec,
+        control: SweepControl<'_>,
+        events: bool,
+        (done_before, total): (usize, usize),
+    ) -> Result<SweepResult> {
+        let progress = control.progress;
+        let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+        let results: Vec<Result<CaseResult>> = self.pool.install(|| {
+            (0..self.cases.len())
+                .into_par_iter()
+                .map(|index| {
+                    if cancelled() {
+                        return Err(BusdynError::Interrupted {
+                            what: "sweep".into(),
+                        });
+                    }
+                    let r = self.run_case(spec, index);
+                    if let Some(p) = progress {
+                        p();
+                    }
+                    r
+                })
+                .collect()
+        });
+        if cancelled() {
+            let done = done_before + results.iter().filter(|r| r.is_ok()).count();
+            return Err(BusdynError::Interrupted {
+                what: format!("sweep after {done} of {total} cases"),
+            });
+        }
+        let cases = results.into_iter().collect::<Result<Vec<_>>>()?;
+        Ok(SweepResult {
+            axes: spec.axes.clone(),
+            cases,
+            events,
+        })
+    }
+
+    /// The checks of a sweep that do not depend on which of its cases run.
+    fn check(spec: &SweepSpec, nonlinear: &Nonlinear, threads: usize) -> Result<()> {
+        if !(1..=MAX_THREADS).contains(&threads) {
+            return Err(BusdynError::invalid(
+                "threads",
+                threads,
+                format!("1 to {MAX_THREADS}"),
+            ));
+        }
+        if spec.axes.is_empty() {
+            return Err(BusdynError::invalid(
+                "sweep axes",
+                "none",
+                "at least one axis",
+            ));
+        }
+        spec.run.validate()?;
+        spec.params.validate()?;
+        nonlinear.validate()?;
+        check_distinct(&spec.axes)?;
+        Ok(())
     }
 
     /// Run the plan's case `i` (grid index `first + i`) of `spec`; an error names the case's

@@ -2,7 +2,7 @@
 //! together) in per cent of nominal, and its one-at-a-time lines through nominal (the paper's
 //! Tables 4, 6, 7), with the published values beside them when the grid is the paper's.
 
-use super::{SweepResult, ValueMode};
+use super::{Axis, SweepResult, ValueMode};
 use crate::assessment::RunMetrics;
 use crate::paper;
 
@@ -16,6 +16,27 @@ pub struct PaperGrid<'a> {
     pub stiffness: &'a [f64],
     /// Damping changes, % of nominal.
     pub damping: &'a [f64],
+}
+
+/// The stiffness and damping changes (% of nominal) of `axes` if they are the paper's study:
+/// exactly stiffness then damping, both in per cent.
+pub fn paper_axes_of(axes: &[Axis]) -> Option<(&[f64], &[f64])> {
+    match axes {
+        [s, d]
+            if s.name == "stiffness"
+                && d.name == "damping"
+                && s.mode == ValueMode::Percent
+                && d.mode == ValueMode::Percent =>
+        {
+            Some((s.numbers()?, d.numbers()?))
+        }
+        _ => None,
+    }
+}
+
+/// Index of the nominal (0 %) value among per-cent changes, if there is one.
+pub fn nominal_index(changes_pct: &[f64]) -> Option<usize> {
+    changes_pct.iter().position(|x| x.abs() < 1e-9)
 }
 
 /// One axis of the paper's grid varied with the other at nominal (a one-at-a-time table).
@@ -34,21 +55,12 @@ pub struct PaperSlice<'a> {
 impl<'a> PaperGrid<'a> {
     /// The result as the paper's grid, if its axes are stiffness then damping in per cent.
     pub fn of(result: &'a SweepResult) -> Option<Self> {
-        match result.axes.as_slice() {
-            [s, d]
-                if s.name == "stiffness"
-                    && d.name == "damping"
-                    && s.mode == ValueMode::Percent
-                    && d.mode == ValueMode::Percent =>
-            {
-                Some(Self {
-                    result,
-                    stiffness: s.numbers()?,
-                    damping: d.numbers()?,
-                })
-            }
-            _ => None,
-        }
+        let (stiffness, damping) = paper_axes_of(&result.axes)?;
+        Some(Self {
+            result,
+            stiffness,
+            damping,
+        })
     }
 
     /// The metrics at stiffness index `i` and damping index `j`.
@@ -68,8 +80,7 @@ impl<'a> PaperGrid<'a> {
 
     /// Indices of the nominal (0 %) values of both axes, if the grid has them.
     pub fn nominal(&self) -> Option<(usize, usize)> {
-        let zero = |v: &[f64]| v.iter().position(|x| x.abs() < 1e-9);
-        Some((zero(self.stiffness)?, zero(self.damping)?))
+        Some((nominal_index(self.stiffness)?, nominal_index(self.damping)?))
     }
 
     /// The one-at-a-time lines through nominal: stiffness at nominal damping, then damping at

@@ -287,6 +287,7 @@ pub fn run_replicate_points(
         first: SweepResult {
             axes: spec.axes.clone(),
             cases,
+            events: super::grid_has_nonlinear_cases(spec, nonlinear),
         },
         points,
     })

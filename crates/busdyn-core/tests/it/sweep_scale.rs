@@ -190,3 +190,137 @@ fn the_95_percent_interval_covers_the_long_run_mean_at_the_expected_rate() {
     assert!(covered >= 34, "{covered} of 40 intervals cover {truth}");
     eprintln!("coverage: {covered} of 40 intervals cover the long-run DLC {truth}");
 }
+
+/// A chunked sweep's chunks, concatenated, are the whole sweep: same rows, same columns (also
+/// when the first chunk holds only linear cases of a grid with nonlinear ones, so the event
+/// columns must be there from the first chunk on), and the digest keeps what the tables and
+/// heat maps read.
+#[test]
+fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need() {
+    use busdyn_core::nonlinear::Nonlinear;
+    use busdyn_core::sweep::{
+        ColumnData, PaperGrid, ROWS_SHOWN, SweepDigest, heat_maps, run_sweep_cases,
+        run_sweep_chunked,
+    };
+    let concat = |parts: &[Vec<(String, ColumnData)>]| {
+        let mut all = parts[0].clone();
+        for p in &parts[1..] {
+            for ((name, col), (pname, pcol)) in all.iter_mut().zip(p) {
+                assert_eq!(name, pname);
+                match (col, pcol) {
+                    (ColumnData::Number(a), ColumnData::Number(b)) => a.extend(b),
+                    (ColumnData::Text(a), ColumnData::Text(b)) => a.extend(b.iter().cloned()),
+                    _ => panic!("column {name} changed kind"),
+                }
+            }
+        }
+        all
+    };
+    let run = RunConfig {
+        duration_s: 1.5,
+        ..RunConfig::default()
+    };
+    let spec = |axes: &[&str]| SweepSpec {
+        params: BusParams::ik301(),
+        road: RoadSource::Synthetic(RoadSpec::default_road()),
+        run,
+        axes: axes.iter().map(|a| Axis::parse(a).unwrap()).collect(),
+    };
+    // rebound_ratio 1 is the linear damper: the first 3 cases are linear, the other 6 not.
+    let nonlinear_grid = spec(&["rebound_ratio=1,2,3", "stiffness=-20,0,20"]);
+    let paper_grid = spec(&["stiffness=-50:50:7", "damping=-50:50:5"]);
+    for (s, chunk) in [(&nonlinear_grid, 4), (&paper_grid, 1), (&paper_grid, 10)] {
+        let whole =
+            run_sweep_cases(s, &Nonlinear::default(), None, 2, SweepControl::default()).unwrap();
+        let mut parts = Vec::new();
+        let mut digest = SweepDigest::new(&s.axes, true);
+        run_sweep_chunked(
+            s,
+            &Nonlinear::default(),
+            2,
+            chunk,
+            SweepControl::default(),
+            &mut |part| {
+                parts.push(part.columns());
+                digest.take(part);
+                Ok(())
+            },
+        )
+        .unwrap();
+        assert_eq!(concat(&parts), whole.columns(), "chunks of {chunk}");
+        assert_eq!(digest.total(), whole.cases.len());
+        let kept = digest.kept();
+        let shown = ROWS_SHOWN.min(whole.cases.len());
+        assert!(kept.cases.iter().take(shown).map(|c| c.index).eq(0..shown));
+        if let (Some(g), Some(k)) = (PaperGrid::of(&whole), PaperGrid::of(&kept)) {
+            let (ws, ks) = (g.slices().unwrap(), k.slices().unwrap());
+            for (w, k) in ws.iter().zip(&ks) {
+                assert_eq!(json_all(&w.cases), json_all(&k.cases));
+            }
+            for m in heat_maps() {
+                for (i, row) in g.surface(m.get).iter().enumerate() {
+                    for (j, v) in row.iter().enumerate() {
+                        assert_eq!(digest.mapped_value(m, &[i, j]), Some(*v), "{}", m.column);
+                    }
+                }
+            }
+        }
+    }
+    // A nonlinear case in the last chunk only: the event columns are in the first chunk.
+    let first_chunk_names: Vec<String> = {
+        let mut names = Vec::new();
+        run_sweep_chunked(
+            &nonlinear_grid,
+            &Nonlinear::default(),
+            1,
+            3,
+            SweepControl::default(),
+            &mut |part| {
+                if names.is_empty() {
+                    assert!(part.cases.iter().all(|c| c.metrics.events.is_none()));
+                    names = part.columns().into_iter().map(|(n, _)| n).collect();
+                }
+                Ok(())
+            },
+        )
+        .unwrap();
+        names
+    };
+    assert!(
+        first_chunk_names
+            .iter()
+            .any(|n| n == "airborne_fraction_front")
+    );
+    // A sink's error stops the sweep and comes back as it is.
+    let mut calls = 0;
+    let e = run_sweep_chunked(
+        &paper_grid,
+        &Nonlinear::default(),
+        1,
+        5,
+        SweepControl::default(),
+        &mut |_| {
+            calls += 1;
+            Err(busdyn_core::BusdynError::invalid("sink", "full", "room"))
+        },
+    )
+    .unwrap_err();
+    assert_eq!((calls, e.to_string().contains("sink")), (1, true));
+    assert!(
+        run_sweep_chunked(
+            &paper_grid,
+            &Nonlinear::default(),
+            1,
+            0,
+            SweepControl::default(),
+            &mut |_| Ok(())
+        )
+        .unwrap_err()
+        .to_string()
+        .contains("chunk")
+    );
+}
+
+fn json_all(ms: &[&RunMetrics]) -> Vec<String> {
+    ms.iter().map(|m| json(m)).collect()
+}
