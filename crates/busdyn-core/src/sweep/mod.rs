@@ -533,20 +533,7 @@ impl Plan {
 
     /// The checks of a sweep that do not depend on which of its cases run.
     fn check(spec: &SweepSpec, nonlinear: &Nonlinear, threads: usize) -> Result<()> {
-        if !(1..=MAX_THREADS).contains(&threads) {
-            return Err(BusdynError::invalid(
-                "threads",
-                threads,
-                format!("1 to {MAX_THREADS}"),
-            ));
-        }
-        if spec.axes.is_empty() {
-            return Err(BusdynError::invalid(
-                "sweep axes",
-                "none",
-                "at least one axis",
-            ));
-        }
+        check_threads_and_axes(spec, threads)?;
         spec.run.validate()?;
         spec.params.validate()?;
         nonlinear.validate()?;
@@ -572,6 +559,25 @@ impl Plan {
             metrics,
         })
     }
+}
+
+/// A pool of 1 to [`MAX_THREADS`] workers and at least one axis: what every kind of sweep needs.
+pub(crate) fn check_threads_and_axes(spec: &SweepSpec, threads: usize) -> Result<()> {
+    if !(1..=MAX_THREADS).contains(&threads) {
+        return Err(BusdynError::invalid(
+            "threads",
+            threads,
+            format!("1 to {MAX_THREADS}"),
+        ));
+    }
+    if spec.axes.is_empty() {
+        return Err(BusdynError::invalid(
+            "sweep axes",
+            "none",
+            "at least one axis",
+        ));
+    }
+    Ok(())
 }
 
 /// Two axes may not change the same thing: the later one would silently override the earlier.

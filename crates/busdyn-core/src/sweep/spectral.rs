@@ -11,8 +11,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::{
-    Axis, AxisValues, ColumnData, MAX_THREADS, RoadSource, SweepControl, SweepSpec, Target,
-    check_distinct, describe_case,
+    Axis, AxisValues, ColumnData, RoadSource, SweepControl, SweepSpec, Target, check_distinct,
+    describe_case,
 };
 use crate::error::{BusdynError, Result};
 use crate::freq::spectral::{TIME_DOMAIN_ONLY_COLUMNS, TIME_DOMAIN_ONLY_NOTE};
@@ -279,20 +279,7 @@ pub fn run_spectral_sweep_on(
     grid: &GridSettings,
 ) -> Result<SpectralSweepResult> {
     let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
-    if !(1..=MAX_THREADS).contains(&threads) {
-        return Err(BusdynError::invalid(
-            "threads",
-            threads,
-            format!("1 to {MAX_THREADS}"),
-        ));
-    }
-    if spec.axes.is_empty() {
-        return Err(BusdynError::invalid(
-            "sweep axes",
-            "none",
-            "at least one axis",
-        ));
-    }
+    super::check_threads_and_axes(spec, threads)?;
     grid.validate()?;
     spec.params.validate()?;
     check_distinct(&spec.axes)?;
