@@ -17,9 +17,18 @@ fn available_memory_bytes() -> Option<u64> {
     kib.checked_mul(1024)
 }
 
+/// Requests up to this size are never refused, bytes (64 MiB: a 7 s run needs 2.6 MB, a chunk
+/// of a sweep 14 MB).
+pub const ALWAYS_AFFORDABLE_BYTES: f64 = (64u64 << 20) as f64;
+
 /// Check that `bytes` (computed in floating point so that no product can overflow) fit the
 /// memory budget; `what` names the request and `instead` says how to do it another way.
 pub fn check_memory(what: &str, bytes: f64, instead: &str) -> Result<()> {
+    // Reading /proc/meminfo costs about 17 µs, a third of a short run from Python: a request
+    // any machine that runs busdyn can hold needs no look.
+    if bytes.is_finite() && (0.0..=ALWAYS_AFFORDABLE_BYTES).contains(&bytes) {
+        return Ok(());
+    }
     let budget = memory_budget_bytes() as f64;
     if bytes.is_finite() && bytes <= budget {
         return Ok(());
@@ -71,5 +80,7 @@ mod tests {
         assert!(e.contains("1000000.0 EB") || e.contains("e30"), "{e}");
         assert!(e.contains("try less"), "{e}");
         check_memory("run", 1e3, "").unwrap();
+        check_memory("run", ALWAYS_AFFORDABLE_BYTES, "").unwrap();
+        assert!(check_memory("run", f64::NAN, "").is_err());
     }
 }
