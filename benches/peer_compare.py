@@ -71,7 +71,7 @@ def main() -> None:
         _, _, xs = lsim((a, b_shift, c, d), u, t, X0=-b1 @ u[0], interp=True)
         return xs + u @ b1.T
 
-    t_lsim, x_lsim = best_of(run_lsim, 3)
+    t_lsim, x_lsim = best_of(run_lsim, 10)
 
     # solve_ivp RK45 on the original system with the same piecewise-linear input.
     rates = np.vstack([np.diff(u, axis=0) / dt, (u[-1] - u[-2]) / dt])
