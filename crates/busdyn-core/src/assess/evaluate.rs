@@ -66,7 +66,7 @@ pub fn assess(scenario: &Scenario) -> Result<Assessment> {
 
     let speed_m_s = s.road.speed_kmh / 3.6;
     let iri0 = s.pavement.initial_iri_m_km;
-    let road_iri = s.road.iri_m_km.unwrap_or(iri0);
+    let road_iri = simulated_road_iri(s, road.as_ref(), &mut warnings);
     let (fuel, veh, pav) = (&s.fuel, &s.vehicle, &s.pavement);
     let ref_static = loads[reference].axles.each_ref().map(|a| a.static_load_n);
     let mass_kg = veh.mass_kg.unwrap_or((ref_static[0] + ref_static[1]) / G);
@@ -211,7 +211,7 @@ pub fn assess(scenario: &Scenario) -> Result<Assessment> {
         "none (every case has given loads)".to_string(),
         Profile::describe,
     );
-    let notes = notes(s, &front_axle, road.is_some());
+    let notes = notes(s, &front_axle, road.is_some().then_some(road_iri));
     if s.cases.len() == 1 {
         warnings.push(format!(
             "{}: only one case: there is no difference to report",
@@ -437,7 +437,29 @@ impl Chain<'_> {
 }
 
 /// Statements that hold for every assessment: assumptions and unverified coefficients.
-fn notes(s: &Scenario, front_axle: &str, simulated: bool) -> Vec<String> {
+/// The IRI of the road the cases were simulated on, m/km: `road.iri_m_km` if given, else the
+/// profile's own (ASTM E1926 quarter car, as `busdyn road info`); the section's initial IRI
+/// when no case is simulated (route c then has no simulated power to scale), or with a warning
+/// when the profile's IRI cannot be computed (non-uniform spacing, too short).
+fn simulated_road_iri(s: &Scenario, road: Option<&Profile>, warnings: &mut Vec<String>) -> f64 {
+    let iri0 = s.pavement.initial_iri_m_km;
+    match (s.road.iri_m_km, road) {
+        (Some(v), _) => v,
+        (None, None) => iri0,
+        (None, Some(p)) => match crate::road::ProfileIri::of(p, None) {
+            Ok(iri) => iri.iri_m_km,
+            Err(e) => {
+                warnings.push(format!(
+                    "{}: the IRI of the simulated road could not be computed ({e}); route (c) takes it equal to the section's initial IRI {iri0} m/km: give road.iri_m_km",
+                    s.source()
+                ));
+                iri0
+            }
+        },
+    }
+}
+
+fn notes(s: &Scenario, front_axle: &str, simulated_iri: Option<f64>) -> Vec<String> {
     let f = &s.fuel;
     let mut v = vec![
         format!("ESAL: {front_axle}; exponent {} for HDM-4, 2/4/6 as sensitivity", s.damage.exponent),
@@ -454,14 +476,13 @@ fn notes(s: &Scenario, front_axle: &str, simulated: bool) -> Vec<String> {
         ),
         "self-effect (route c) and road-mediated effect are separate: the self-effect is fuel the buses burn for their own dampers and tyres at the section's IRI, the road-mediated effect falls on all traffic through the IRI the loading adds over the years".to_string(),
     ];
-    if simulated {
+    if let Some(iri) = simulated_iri {
         v.push(format!(
-            "simulated loads are held for the whole period; route (c) scales the dissipated power with IRI² (Louhghalam et al. 2015) from the simulated road's IRI {} m/km{}",
-            s.road.iri_m_km.unwrap_or(s.pavement.initial_iri_m_km),
+            "simulated loads are held for the whole period; route (c) scales the dissipated power with IRI² (Louhghalam et al. 2015) from the simulated road's IRI {iri:.3} m/km{}",
             if s.road.iri_m_km.is_none() {
-                " (road.iri_m_km not given: taken equal to the section's initial IRI)"
+                " (road.iri_m_km not given: the IRI of the simulated profile, ASTM E1926)"
             } else {
-                ""
+                " (road.iri_m_km)"
             }
         ));
     }

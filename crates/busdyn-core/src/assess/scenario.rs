@@ -187,7 +187,8 @@ pub struct Road {
     /// Waviness w of the synthetic road (default 2).
     #[serde(default)]
     pub waviness: Option<f64>,
-    /// IRI of the simulated road, m/km; default: the pavement's initial IRI. The dissipation
+    /// IRI of the simulated road, m/km; default: the simulated profile's own IRI (ASTM E1926),
+    /// or the pavement's initial IRI where that cannot be computed (with a warning). The dissipation
     /// route scales the simulated power from it to the section's IRI.
     #[serde(default)]
     pub iri_m_km: Option<f64>,

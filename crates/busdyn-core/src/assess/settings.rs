@@ -78,7 +78,7 @@ const SOURCES: &[(&str, &str)] = &[
     ),
     ("road.speed_kmh", "the nominal run of Sekulić et al. (2021)"),
     ("road.profile", "busdyn's default road"),
-    ("road.iri_m_km", "the pavement's initial IRI"),
+    ("road.iri_m_km", "the simulated profile's IRI (ASTM E1926)"),
     ("road.duration_s", "as long as the profile allows"),
     ("road.dt_s", "busdyn's run default (1 kHz)"),
     (

@@ -1393,17 +1393,29 @@ fn traffic_section_and_axle_options_through_the_chain() {
 
 #[test]
 fn fuel_routes_and_self_effect_of_the_example_by_hand() {
-    // Route (c): dP/dIRI = 2·P/IRI at IRI 2.3 (road IRI = initial IRI), costing
-    // BSFC·dP/η per distance, as a share of the bus's fuel; the self-effect of year 1 at the
-    // year's mean IRI, P·(IRI/2.3)², for 73 000 passes.
+    // Route (c): the power P simulated on the default road, whose own IRI (ASTM E1926, the
+    // example leaves road.iri_m_km out) is 2.293 m/km, scaled to the section's 2.3 m/km as
+    // P·(2.3/IRI_road)²; dP/dIRI = 2·P/IRI there, costing BSFC·dP/η per distance, as a share of
+    // the bus's fuel; the self-effect of year 1 at the year's mean IRI, P·(IRI/IRI_road)², for
+    // 73 000 passes.
     let a = example_assessment();
+    let road_iri = road::ProfileIri::of(road::default_road(), None)
+        .unwrap()
+        .iri_m_km;
+    close(
+        road_iri,
+        2.293,
+        5e-4,
+        "IRI of the default road (README, busdyn road info)",
+    );
     let bus_g_km = a.bus_fuel_l_per_100km / 100.0 * 835.0;
     let g_km = |w: f64| 200.0 * w / 1e3 / 0.93 / 80.0;
     let nominal = &a.cases[0];
     let p = nominal.self_effect.as_ref().unwrap().total_w;
+    let p_section = p * (2.3 / road_iri).powi(2);
     close(
         a.fuel_routes.dissipation.unwrap(),
-        100.0 * g_km(2.0 * p / 2.3) / bus_g_km,
+        100.0 * g_km(2.0 * p_section / 2.3) / bus_g_km,
         1e-12,
         "route c",
     );
@@ -1411,9 +1423,16 @@ fn fuel_routes_and_self_effect_of_the_example_by_hand() {
     let iri_mid = 2.3 + 0.5 * y1.delta_iri_m_km.central;
     close(
         y1.self_effect_fuel_l.unwrap(),
-        73_000.0 * g_km(p * (iri_mid / 2.3).powi(2)) / 835.0,
+        73_000.0 * g_km(p * (iri_mid / road_iri).powi(2)) / 835.0,
         1e-9,
         "self-effect year 1",
+    );
+    assert!(
+        a.notes
+            .iter()
+            .any(|n| n.contains("simulated road's IRI 2.293 m/km") && n.contains("ASTM E1926")),
+        "{:?}",
+        a.notes
     );
     close(
         y1.self_effect_co2_kg.unwrap(),
@@ -1504,4 +1523,57 @@ fn run_dissipation_agrees_with_the_trapezoid_estimate() {
             b.power_w
         );
     }
+}
+
+/// The IRI route (c) scales from: the scenario's `road.iri_m_km` when given; else the simulated
+/// profile's own IRI; for a profile whose IRI cannot be computed (non-uniform spacing) the
+/// section's initial IRI, with a warning that says so.
+#[test]
+fn the_simulated_roads_iri_is_given_computed_or_warned_about() {
+    let text = |road: &str| {
+        format!(
+            "years = 1\n[traffic]\nbus_passes_per_lane_per_day = 100.0\n[pavement]\n\
+             initial_iri_m_km = 3.0\nsnpk = 4.0\nage_years = 0.0\n[road]\n{road}\n\
+             [[cases]]\nname = \"nominal\"\n"
+        )
+    };
+    let note = |a: &Assessment| {
+        a.notes
+            .iter()
+            .find(|n| n.contains("simulated road's IRI"))
+            .cloned()
+            .unwrap_or_default()
+    };
+    let given =
+        assess(&Scenario::from_toml_str(&text("iri_m_km = 2.5"), "g.toml").unwrap()).unwrap();
+    assert!(
+        note(&given).contains("IRI 2.500 m/km (road.iri_m_km)"),
+        "{}",
+        note(&given)
+    );
+
+    // A profile every 0.05 m but with every tenth gap 0.06 m: simulated, but no IRI.
+    let dir = std::env::temp_dir().join(format!("busdyn-assess-iri-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut csv = String::from("distance_m,elevation_m\n");
+    let mut x = 0.0f64;
+    for k in 0..6000 {
+        csv.push_str(&format!("{x},{}\n", 0.002 * (0.7 * x).sin()));
+        x += if k % 10 == 9 { 0.06 } else { 0.05 };
+    }
+    std::fs::write(dir.join("uneven.csv"), csv).unwrap();
+    let path = dir.join("s.toml");
+    std::fs::write(&path, text("file = \"uneven.csv\"\nduration_s = 5.0")).unwrap();
+    let a = assess(&Scenario::from_path(&path).unwrap()).unwrap();
+    assert!(
+        a.warnings.iter().any(
+            |w| w.contains("IRI of the simulated road could not be computed")
+                && w.contains("non-uniform")
+                && w.contains("road.iri_m_km")
+        ),
+        "{:?}",
+        a.warnings
+    );
+    assert!(note(&a).contains("IRI 3.000 m/km"), "{}", note(&a));
+    std::fs::remove_dir_all(&dir).unwrap();
 }
