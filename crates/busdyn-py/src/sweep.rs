@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use busdyn_core::road::RoadClass;
 use busdyn_core::sweep::{
     Axis, ColumnData, MAX_PAPER_STEPS, MAX_REPLICATES, MAX_THREADS, SweepControl, SweepSpec,
-    grid_size, paper_axes, resolve_threads, run_replicate_points, run_sweep_cases,
+    grid_size, paper_axes, resolve_threads, run_replicate_points, run_sweep_table,
 };
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -195,9 +195,7 @@ pub fn sweep<'py>(
         py,
         || cancel.store(true, Ordering::SeqCst),
         || match replicates {
-            None => {
-                run_sweep_cases(&spec, &nl, range.clone(), threads, control).map(|r| r.columns())
-            }
+            None => run_sweep_table(&spec, &nl, range.clone(), threads, control),
             Some(n) => run_replicate_points(&spec, &nl, n, range.clone(), threads, control)
                 .map(|r| r.columns()),
         },

@@ -385,6 +385,19 @@ pub fn run_sweep_chunked(
     control: SweepControl<'_>,
     sink: &mut dyn FnMut(SweepResult) -> Result<()>,
 ) -> Result<()> {
+    run_cases_chunked(spec, nonlinear, None, threads, chunk_cases, control, sink)
+}
+
+/// [`run_sweep_chunked`] over the cases `cases` of the grid only (`None`: all).
+pub fn run_cases_chunked(
+    spec: &SweepSpec,
+    nonlinear: &Nonlinear,
+    cases: Option<std::ops::Range<usize>>,
+    threads: usize,
+    chunk_cases: usize,
+    control: SweepControl<'_>,
+    sink: &mut dyn FnMut(SweepResult) -> Result<()>,
+) -> Result<()> {
     if chunk_cases == 0 {
         return Err(BusdynError::invalid(
             "sweep chunk size",
@@ -392,18 +405,80 @@ pub fn run_sweep_chunked(
             "at least 1 case per chunk",
         ));
     }
-    let total = grid_size(&spec.axes);
-    // Checks the whole spec (axes, grid size) before the first chunk runs.
+    // Checks the whole spec (threads, axes) before the first chunk runs.
     Plan::check(spec, nonlinear, threads)?;
+    let total = grid_size(&spec.axes);
+    let range = cases.unwrap_or(0..total);
+    if range.start >= range.end || range.end > total {
+        return Err(BusdynError::invalid(
+            "sweep cases",
+            format!("{}..{}", range.start, range.end),
+            format!("a non-empty range of case indices within 0..{total}"),
+        ));
+    }
     let events = grid_has_nonlinear_cases(spec, nonlinear);
-    let mut start = 0;
-    while start < total {
-        let end = total.min(start + chunk_cases);
+    let mut start = range.start;
+    while start < range.end {
+        let end = range.end.min(start + chunk_cases);
         let plan = Plan::new(spec, nonlinear, threads, Some(start..end))?;
-        sink(plan.run(spec, control, events, (start, total))?)?;
+        sink(plan.run(spec, control, events, (start - range.start, range.len()))?)?;
         start = end;
     }
     Ok(())
+}
+
+/// Memory one row of a sweep table holds, bytes (its numeric columns and the comfort label,
+/// with room to spare: a linear sweep's row has about 45 numbers).
+const BYTES_PER_TABLE_ROW: f64 = 1024.0;
+
+/// The table ([`SweepResult::columns`]) of the cases `cases` of the sweep (`None`: all), built
+/// chunk by chunk ([`run_cases_chunked`]) so that only the table, about 0.4 kB a row, is ever
+/// held, not every case's full result (about 3.3 kB while a sweep collects it).
+pub fn run_sweep_table(
+    spec: &SweepSpec,
+    nonlinear: &Nonlinear,
+    cases: Option<std::ops::Range<usize>>,
+    threads: usize,
+    control: SweepControl<'_>,
+) -> Result<Vec<(String, ColumnData)>> {
+    let n = cases.as_ref().map_or(grid_size(&spec.axes), |r| r.len());
+    crate::limits::check_memory(
+        "sweep table",
+        n as f64 * BYTES_PER_TABLE_ROW,
+        "write the rows as they come (busdyn sweep --out, or Python's busdyn.sweep(..., out=...) \
+         with Parquet parts), or split the grid",
+    )?;
+    let mut table: Vec<(String, ColumnData)> = Vec::new();
+    run_cases_chunked(
+        spec,
+        nonlinear,
+        cases,
+        threads,
+        crate::defaults::SWEEP_CHUNK_CASES,
+        control,
+        &mut |part| {
+            append_columns(&mut table, part.columns());
+            Ok(())
+        },
+    )?;
+    Ok(table)
+}
+
+/// Append the rows of `part` to the table `table` (empty: take `part` as it is); both have the
+/// same columns, as the chunks of one sweep do.
+fn append_columns(table: &mut Vec<(String, ColumnData)>, part: Vec<(String, ColumnData)>) {
+    if table.is_empty() {
+        *table = part;
+        return;
+    }
+    for ((name, col), (part_name, part_col)) in table.iter_mut().zip(part) {
+        debug_assert_eq!(*name, part_name);
+        match (col, part_col) {
+            (ColumnData::Number(a), ColumnData::Number(b)) => a.extend(b),
+            (ColumnData::Text(a), ColumnData::Text(b)) => a.extend(b),
+            _ => unreachable!("a column keeps its kind across the chunks of one sweep"),
+        }
+    }
 }
 
 /// Whether some case of the grid runs the nonlinear model: the base settings, changed by

@@ -199,8 +199,8 @@ fn the_95_percent_interval_covers_the_long_run_mean_at_the_expected_rate() {
 fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need() {
     use busdyn_core::nonlinear::Nonlinear;
     use busdyn_core::sweep::{
-        ColumnData, PaperGrid, ROWS_SHOWN, SweepDigest, heat_maps, run_sweep_cases,
-        run_sweep_chunked,
+        ColumnData, PaperGrid, ROWS_SHOWN, SweepDigest, heat_maps, run_cases_chunked,
+        run_sweep_cases, run_sweep_chunked, run_sweep_table,
     };
     let concat = |parts: &[Vec<(String, ColumnData)>]| {
         let mut all = parts[0].clone();
@@ -265,6 +265,53 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
                 }
             }
         }
+    }
+    // A range of the grid in chunks (Python's and Dask's path) is that range of the sweep.
+    let part = run_sweep_cases(
+        &paper_grid,
+        &Nonlinear::default(),
+        Some(3..17),
+        2,
+        SweepControl::default(),
+    )
+    .unwrap()
+    .columns();
+    let mut pieces = Vec::new();
+    run_cases_chunked(
+        &paper_grid,
+        &Nonlinear::default(),
+        Some(3..17),
+        1,
+        4,
+        SweepControl::default(),
+        &mut |p| {
+            assert!(p.cases.len() <= 4 && p.cases[0].index >= 3);
+            pieces.push(p.columns());
+            Ok(())
+        },
+    )
+    .unwrap();
+    assert_eq!((pieces.len(), concat(&pieces)), (4, part.clone()));
+    let table = run_sweep_table(
+        &paper_grid,
+        &Nonlinear::default(),
+        Some(3..17),
+        2,
+        SweepControl::default(),
+    )
+    .unwrap();
+    assert_eq!(table, part);
+    for bad in [5..5, 30..40] {
+        let e = run_sweep_table(
+            &paper_grid,
+            &Nonlinear::default(),
+            Some(bad),
+            1,
+            SweepControl::default(),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("sweep cases") && e.contains("0..35"), "{e}");
     }
     // A nonlinear case in the last chunk only: the event columns are in the first chunk.
     let first_chunk_names: Vec<String> = {
