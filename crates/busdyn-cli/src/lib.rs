@@ -126,6 +126,8 @@ where
         }
     };
     let mut out = Out::stdout();
+    // No output of this command may replace a file it read.
+    let _inputs = busdyn_core::io::InputScope::start();
     let result = match &cli.command {
         Command::Simulate(a) => simulate_cmd::run(a, &mut out),
         Command::Sweep(a) => sweep_cmd::run(a, &mut out),
@@ -144,6 +146,12 @@ where
     let mut stderr = std::io::stderr();
     match result.and(flushed) {
         Ok(()) => 0,
+        // An output named as a pipe (`--out /dev/stdout | head`) whose reader stopped ends as
+        // standard output does: quietly.
+        Err(BusdynError::Io {
+            kind: std::io::ErrorKind::BrokenPipe,
+            ..
+        }) => 0,
         Err(BusdynError::Interrupted { what }) => {
             let _ = writeln!(stderr, "busdyn: interrupted ({what})");
             EXIT_INTERRUPTED

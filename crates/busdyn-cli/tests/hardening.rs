@@ -372,3 +372,92 @@ fn vary_errors_say_what_form_the_axis_takes() {
         assert!(err.contains(form), "{spec}: {err}");
     }
 }
+
+#[test]
+fn no_output_replaces_an_input_of_the_same_command() {
+    // Same file as input and output, under the same or another name: refused before anything
+    // is written, the input byte for byte as it was.
+    let d = tmpdir();
+    let road = d.path().join("r.csv");
+    let road_s = road.to_str().unwrap();
+    assert!(
+        busdyn(&["road", "generate", "--out", road_s])
+            .status
+            .success()
+    );
+    let params = d.path().join("p.toml");
+    std::fs::write(&params, "preset = \"ik301\"\n").unwrap();
+    let params_s = params.to_str().unwrap();
+    let record = d.path().join("m.csv");
+    let record_s = record.to_str().unwrap();
+    assert!(
+        busdyn(&["simulate", "--duration", "2", "--out", record_s])
+            .status
+            .success()
+    );
+    let other_name = format!("{}/./r.csv", d.path().display());
+    for args in [
+        vec!["simulate", "--road", road_s, "--out", road_s],
+        vec!["simulate", "--road", road_s, "--out", other_name.as_str()],
+        vec!["simulate", "--params", params_s, "--metrics-json", params_s],
+        vec!["metrics", record_s, "--metrics-json", record_s],
+        vec!["road", "filter", road_s, road_s, "--lowpass", "1"],
+        vec!["road", "info", road_s, "--json", road_s],
+    ] {
+        let before = [&road, &params, &record].map(|p| std::fs::read(p).unwrap());
+        let o = busdyn(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let e = text(&o.stderr);
+        assert!(
+            e.contains("invalid output file") && e.contains("inputs"),
+            "{args:?}: {e}"
+        );
+        let after = [&road, &params, &record].map(|p| std::fs::read(p).unwrap());
+        assert!(before == after, "{args:?} changed an input");
+    }
+}
+
+#[test]
+fn outputs_named_as_the_standard_output_are_written_into_it() {
+    // `--out /dev/stdout` is the pipe itself (its /proc link text names no file); a reader that
+    // stops early ends it quietly, as for standard output.
+    let whole = busdyn(&["road", "generate", "--out", "/dev/stdout"]);
+    assert!(whole.status.success(), "{}", text(&whole.stderr));
+    let plain = busdyn(&["road", "generate"]);
+    let body = |o: &Output| {
+        let t = text(&o.stdout);
+        t.lines()
+            .filter(|l| !l.starts_with('#') && !l.starts_with("wrote"))
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(body(&whole), body(&plain));
+    let o = with_early_reader(&["road", "generate", "--out", "/dev/stdout"], 20);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(o.stderr.is_empty(), "{}", text(&o.stderr));
+}
+
+#[test]
+fn a_huge_cell_is_quoted_short() {
+    // A 10 MB text cell in a CSV column or an ERD file: the message names file, line and
+    // column, and quotes the first 40 characters.
+    let d = tmpdir();
+    let big = "x".repeat(10_000_000);
+    let csv = d.path().join("cell.csv");
+    std::fs::write(&csv, format!("t_s,acc\n0,{big}\n0.001,1\n")).unwrap();
+    let road = d.path().join("road.csv");
+    std::fs::write(&road, format!("distance_m,elevation_m\n0,0\n1,{big}\n")).unwrap();
+    for (args, line) in [
+        (
+            vec!["metrics", csv.to_str().unwrap(), "--column", "acc"],
+            ":2:",
+        ),
+        (vec!["simulate", "--road", road.to_str().unwrap()], ":3:"),
+    ] {
+        let o = busdyn(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let e = text(&o.stderr);
+        assert!(e.len() < 500, "{args:?}: {} bytes", e.len());
+        assert!(e.contains(line) && e.contains("10000000 characters"), "{e}");
+    }
+}

@@ -60,7 +60,7 @@ pub(crate) fn read_table<R: Read>(reader: R, source: &str, expected: &str) -> Re
             t.header_line,
             format!(
                 "missing header: found numbers `{}`; the first line must name the columns, {expected}",
-                t.names.join(",")
+                crate::error::short_value(&t.names.join(","))
             ),
         ));
     }
@@ -118,7 +118,11 @@ impl<R: Read> CsvTable<R> {
             BusdynError::file(
                 source,
                 line,
-                format!("column `{name}`: `{cell}` is not a number"),
+                format!(
+                    "column `{}`: `{}` is not a number",
+                    crate::error::short_value(name),
+                    crate::error::short_value(cell)
+                ),
             )
         })?;
         if v.is_finite() {
@@ -127,7 +131,11 @@ impl<R: Read> CsvTable<R> {
             Err(BusdynError::file(
                 source,
                 line,
-                format!("column `{name}`: {cell} is not a finite number"),
+                format!(
+                    "column `{}`: {} is not a finite number",
+                    crate::error::short_value(name),
+                    crate::error::short_value(cell)
+                ),
             ))
         }
     }

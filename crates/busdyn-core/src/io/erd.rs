@@ -230,7 +230,7 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
             2,
             format!(
                 "layout field 6 (sample interval): `{}` is not a number",
-                fields[5]
+                crate::error::short_value(fields[5])
             ),
         )
     })?;
@@ -336,7 +336,13 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
                     .ok()
                     .filter(|v| v.is_finite())
                     .ok_or_else(|| {
-                        err(line, format!("XSTART `{}` is not a number", rest.trim()))
+                        err(
+                            line,
+                            format!(
+                                "XSTART `{}` is not a number",
+                                crate::error::short_value(rest)
+                            ),
+                        )
                     })?;
             }
             // Other keywords (DATE, LONGNAME, GENNAME, XNAME, …) carry nothing busdyn uses.
@@ -389,11 +395,17 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
             let v: f64 = tok.parse().map_err(|_| {
                 err(
                     line,
-                    format!("`{tok}` is not a number; expected {nchan} numbers per sample"),
+                    format!(
+                        "`{}` is not a number; expected {nchan} numbers per sample",
+                        crate::error::short_value(tok)
+                    ),
                 )
             })?;
             if !v.is_finite() {
-                return Err(err(line, format!("{tok} is not a finite number")));
+                return Err(err(
+                    line,
+                    format!("{} is not a finite number", crate::error::short_value(tok)),
+                ));
             }
             if count == total {
                 return Err(err(

@@ -13,8 +13,61 @@
 use std::fs::{File, Permissions};
 use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 use crate::error::{BusdynError, Result};
+
+/// The regular files read while an [`InputScope`] is open, canonical paths.
+static INPUTS: Mutex<Option<Vec<PathBuf>>> = Mutex::new(None);
+
+fn inputs() -> std::sync::MutexGuard<'static, Option<Vec<PathBuf>>> {
+    INPUTS.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// While one is alive, every regular file busdyn reads is remembered, and [`write_file`]
+/// refuses to write over any of them: a command's output never replaces its own input
+/// (`simulate --road r.csv --out r.csv`). The command line holds one for each command; a
+/// library caller (Python) writes where it is told.
+#[must_use = "the scope ends when the value is dropped"]
+pub struct InputScope(());
+
+impl InputScope {
+    /// Start remembering inputs (forgetting those of an earlier scope).
+    pub fn start() -> Self {
+        *inputs() = Some(Vec::new());
+        Self(())
+    }
+}
+
+impl Drop for InputScope {
+    fn drop(&mut self) {
+        *inputs() = None;
+    }
+}
+
+fn remember_input(path: &Path) {
+    if let Some(v) = inputs().as_mut() {
+        if let Ok(c) = std::fs::canonicalize(path) {
+            v.push(c);
+        }
+    }
+}
+
+/// Refuse to write `target` (the resolved `path`) if it is an input of the open scope.
+fn refuse_input(path: &Path, target: &Path) -> Result<()> {
+    let Ok(c) = std::fs::canonicalize(target) else {
+        return Ok(()); // a new file is nobody's input
+    };
+    if inputs().as_ref().is_some_and(|v| v.contains(&c)) {
+        return Err(BusdynError::invalid(
+            "output file",
+            path.display(),
+            "a file other than this command's inputs (writing it would replace the input it \
+             was computed from)",
+        ));
+    }
+    Ok(())
+}
 
 /// Largest input file busdyn reads, bytes (1 GiB: a 10^7-point road CSV is about 300 MB).
 pub const MAX_INPUT_BYTES: u64 = 1 << 30;
@@ -66,7 +119,11 @@ pub fn open_input(path: &Path, limit: u64) -> Result<File> {
             ),
         ));
     }
-    File::open(path).map_err(|e| io_error("read", path, &e))
+    let f = File::open(path).map_err(|e| io_error("read", path, &e))?;
+    if ft.is_file() {
+        remember_input(path);
+    }
+    Ok(f)
 }
 
 #[cfg(unix)]
@@ -170,12 +227,34 @@ fn resolve_target(path: &Path) -> Result<PathBuf> {
     })
 }
 
+/// Write into the device or pipe `target` (named `path` by the user), never replacing it.
+fn write_into(
+    path: &Path,
+    target: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> Result<()>,
+) -> Result<()> {
+    let f = std::fs::OpenOptions::new()
+        .write(true)
+        .open(target)
+        .map_err(|e| io_error("write", path, &e))?;
+    let mut w = Recording::new(BufWriter::new(f));
+    let filled = fill(&mut w);
+    w.finish(path, filled)?;
+    w.inner.flush().map_err(|e| io_error("write", path, &e))
+}
+
 /// Write a file by calling `fill` with a buffered writer, safely (see the module docs).
 ///
 /// `fill` may fail with a busdyn error (e.g. a metric that cannot be computed): then nothing
 /// is written and any existing file is left as it was.
 pub fn write_file(path: &Path, fill: impl FnOnce(&mut dyn Write) -> Result<()>) -> Result<()> {
+    // A device or pipe by its own name, before following links: `/dev/stdout` links to
+    // `/proc/self/fd/1`, whose link text (`pipe:[N]`) names no file.
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+        return write_into(path, path, fill);
+    }
     let target = resolve_target(path)?;
+    refuse_input(path, &target)?;
     let existing = std::fs::metadata(&target).ok();
     if let Some(m) = &existing {
         if m.is_dir() {
@@ -187,15 +266,7 @@ pub fn write_file(path: &Path, fill: impl FnOnce(&mut dyn Write) -> Result<()>) 
             });
         }
         if !m.is_file() {
-            // A device or a pipe: write into it, never replace it.
-            let f = std::fs::OpenOptions::new()
-                .write(true)
-                .open(&target)
-                .map_err(|e| io_error("write", path, &e))?;
-            let mut w = Recording::new(BufWriter::new(f));
-            let filled = fill(&mut w);
-            w.finish(path, filled)?;
-            return w.inner.flush().map_err(|e| io_error("write", path, &e));
+            return write_into(path, &target, fill);
         }
     }
     let dir = target

@@ -29,7 +29,16 @@ pub fn read_column_from<R: Read>(reader: R, source: &str, name: &str) -> Result<
         BusdynError::file(
             source,
             table.header_line,
-            format!("no column `{name}`; the columns are: {}", names.join(", ")),
+            format!(
+                "no column `{}`; the columns are: {}",
+                crate::error::short_value(name),
+                names
+                    .iter()
+                    .take(64)
+                    .map(|n| crate::error::short_value(n))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
         )
     })?;
     let tcol = ["t_s", "time_s", "t"]
