@@ -46,10 +46,8 @@ impl Drop for InputScope {
 }
 
 fn remember_input(path: &Path) {
-    if let Some(v) = inputs().as_mut() {
-        if let Ok(c) = std::fs::canonicalize(path) {
-            v.push(c);
-        }
+    if let (Some(v), Ok(c)) = (inputs().as_mut(), std::fs::canonicalize(path)) {
+        v.push(c);
     }
 }
 
