@@ -51,7 +51,7 @@ pub struct RecommendArgs {
     #[arg(long)]
     pub travel: bool,
     /// Worker threads (default: all cores).
-    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(i128::MIN, i128::MAX))]
+    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(1, busdyn_core::defaults::MAX_THREADS as i128))]
     pub threads: Option<i128>,
     /// Write the recommendation (every design, the front, the choice, the summary) as JSON.
     #[arg(long, value_name = "FILE.json")]

@@ -23,7 +23,7 @@ pub struct ReportArgs {
     #[command(flatten)]
     pub run: RunArgs,
     /// Worker threads of the sweep (default: all cores).
-    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(i128::MIN, i128::MAX))]
+    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(1, busdyn_core::defaults::MAX_THREADS as i128))]
     pub threads: Option<i128>,
     /// Grid points per axis of the paper's study, from -50 % to +50 % (5: the paper's tables).
     #[arg(long, value_name = "N", default_value_t = defaults::SWEEP_STEPS, conflicts_with = "vary",

@@ -502,7 +502,7 @@ fn a_grid_larger_than_a_chunk_streams_its_rows_and_keeps_its_tables_and_maps() {
 fn bad_sweeps_are_reported() {
     assert_fails(
         &["sweep", "--threads", "0"],
-        &["threads = 0", "from 1 to 1024"],
+        &["--threads", "from 1 to 1024"],
     );
     assert_fails(
         &["sweep", "--threads", "30000", "--steps", "2"],

@@ -461,3 +461,65 @@ fn a_huge_cell_is_quoted_short() {
         assert!(e.contains(line) && e.contains("10000000 characters"), "{e}");
     }
 }
+
+#[test]
+fn values_beyond_any_road_or_signal_are_refused_at_the_input_with_the_limit() {
+    // Numbers that would overflow inside the model are refused where they come in, and no
+    // message prints a 300-digit number or 2^64 - 1.
+    let d = tmpdir();
+    let rec = d.path().join("m.csv");
+    assert!(
+        busdyn(&[
+            "simulate",
+            "--duration",
+            "2",
+            "--out",
+            rec.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    for (args, needle) in [
+        (vec!["simulate", "--bump-height", "1e308"], "within ±1 m"),
+        (vec!["simulate", "--bump-height", "1000"], "within ±1 m"),
+        (
+            vec!["simulate", "--bump-height", "0.05", "--bump-length", "1e9"],
+            "at most 1000 m",
+        ),
+        (vec!["simulate", "--gd-n0", "1e308"], "at most 1 m^3"),
+        (vec!["spectral", "--gd-n0", "1e308"], "at most 1 m^3"),
+        (
+            vec!["road", "generate", "--class", "A", "--length", "1e308"],
+            "10^8 points",
+        ),
+        (
+            vec!["road", "generate", "--class", "A", "--spacing", "1e-300"],
+            "10^8 points",
+        ),
+        (
+            vec!["road", "generate", "--class", "A", "--spacing", "50"],
+            "at most 10 m",
+        ),
+        (vec!["frf", "--f-max", "1e308"], "at most 10000 Hz"),
+        (vec!["simulate", "--front-start", "1e308"], "±10^9 m"),
+        (vec!["simulate", "--front-start", "-1e308"], "±10^9 m"),
+        (
+            vec!["metrics", rec.to_str().unwrap(), "--fs", "1e308"],
+            "1e7] Hz",
+        ),
+        (vec!["sweep", "--threads", "abc"], "from 1 to 1024"),
+        (
+            vec!["recommend", "--threads", "99999999999999999999"],
+            "from 1 to 1024",
+        ),
+    ] {
+        let o = busdyn(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o.stdout));
+        let e = text(&o.stderr);
+        assert!(e.contains(needle), "{args:?}: {e}");
+        assert!(
+            !e.contains("18446744073709551615") && !e.contains("0000000000000000000000"),
+            "{args:?}: {e}"
+        );
+    }
+}

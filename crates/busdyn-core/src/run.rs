@@ -139,6 +139,16 @@ impl RunConfig {
                 format!("a whole number of steps dt = {} s", self.dt_s),
             ));
         }
+        if let Some(x) = self
+            .front_start_m
+            .filter(|x| !(x.is_finite() && x.abs() <= 1e9))
+        {
+            return Err(BusdynError::invalid(
+                "front-wheel start (m)",
+                x,
+                "a position on the profile within ±10^9 m",
+            ));
+        }
         if steps > 2e8 {
             return Err(BusdynError::invalid(
                 "duration/dt",

@@ -227,6 +227,10 @@ impl FrequencyResponse {
     }
 }
 
+/// Highest frequency of a frequency response, Hz (far above the wheel hop near 10 Hz and the
+/// 80 Hz top of ISO 2631-1's weightings; beyond it `2πf` overflows nothing but means nothing).
+pub const MAX_FRF_HZ: f64 = 1e4;
+
 /// `n` log-spaced frequencies from `f_min_hz` to `f_max_hz` inclusive, Hz.
 pub fn log_frequencies(f_min_hz: f64, f_max_hz: f64, n: usize) -> Result<Vec<f64>> {
     if !(f_min_hz.is_finite() && f_min_hz > 0.0) {
@@ -236,11 +240,11 @@ pub fn log_frequencies(f_min_hz: f64, f_max_hz: f64, n: usize) -> Result<Vec<f64
             "a positive frequency",
         ));
     }
-    if !(f_max_hz.is_finite() && f_max_hz > f_min_hz) {
+    if !(f_max_hz.is_finite() && f_max_hz > f_min_hz && f_max_hz <= MAX_FRF_HZ) {
         return Err(BusdynError::invalid(
             "highest frequency (Hz)",
             f_max_hz,
-            format!("a frequency above the lowest, {f_min_hz} Hz"),
+            format!("a frequency above the lowest, {f_min_hz} Hz, and at most {MAX_FRF_HZ} Hz"),
         ));
     }
     if !(2..=1_000_000).contains(&n) {
@@ -301,11 +305,14 @@ pub fn frf(params: &BusParams, speed_kmh: f64, frequency_hz: &[f64]) -> Result<F
             "at least one frequency",
         ));
     }
-    if let Some(f) = frequency_hz.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+    if let Some(f) = frequency_hz
+        .iter()
+        .find(|f| !(f.is_finite() && **f > 0.0 && **f <= MAX_FRF_HZ))
+    {
         return Err(BusdynError::invalid(
             "FRF frequency (Hz)",
             f,
-            "positive finite frequencies",
+            format!("positive frequencies of at most {MAX_FRF_HZ} Hz"),
         ));
     }
     let model = Model::new(params)?;

@@ -20,21 +20,30 @@ pub struct Bump {
     pub center_m: f64,
 }
 
+/// Largest height (or pothole depth) of a bump, m.
+pub const MAX_BUMP_HEIGHT_M: f64 = 1.0;
+/// Longest bump, m.
+pub const MAX_BUMP_LENGTH_M: f64 = 1000.0;
+
 impl Bump {
     /// Check the bump: finite values and a positive length.
     pub fn validate(&self) -> Result<()> {
-        if !self.height_m.is_finite() {
+        if !(self.height_m.is_finite() && self.height_m.abs() <= MAX_BUMP_HEIGHT_M) {
             return Err(BusdynError::invalid(
                 "bump height (m)",
                 self.height_m,
-                "a finite number",
+                format!(
+                    "a height within ±{MAX_BUMP_HEIGHT_M} m, negative for a pothole (speed humps \
+                     are about 0.1 m)"
+                ),
             ));
         }
-        if !(self.length_m.is_finite() && self.length_m > 0.0) {
+        if !(self.length_m.is_finite() && self.length_m > 0.0 && self.length_m <= MAX_BUMP_LENGTH_M)
+        {
             return Err(BusdynError::invalid(
                 "bump length (m)",
                 self.length_m,
-                "a positive length",
+                format!("a positive length of at most {MAX_BUMP_LENGTH_M} m"),
             ));
         }
         if !self.center_m.is_finite() {

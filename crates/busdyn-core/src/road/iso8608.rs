@@ -102,6 +102,11 @@ impl std::fmt::Display for RoadClass {
     }
 }
 
+/// Largest Gd(n0) a synthetic road may have, m³ (about 4× class H's 0.262 m³, the roughest).
+pub const MAX_GD_N0_M3: f64 = 1.0;
+/// Largest point spacing of a synthetic road, m.
+pub const MAX_SPACING_M: f64 = 10.0;
+
 /// Settings of an ISO 8608 synthetic profile.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Iso8608 {
@@ -158,9 +163,10 @@ impl Iso8608 {
         self.gd_n0 * (n / N0).powf(-self.waviness)
     }
 
-    /// Number of points: `length/spacing` rounded, plus one.
+    /// Number of points: `length/spacing` rounded, plus one (saturating: [`Self::validate`]
+    /// refuses more than 10^8).
     pub fn n_points(&self) -> usize {
-        (self.length_m / self.spacing_m).round() as usize + 1
+        ((self.length_m / self.spacing_m).round() as usize).saturating_add(1)
     }
 
     /// Check every setting and say what is allowed.
@@ -175,6 +181,25 @@ impl Iso8608 {
         pos("ISO 8608 Gd(n0) (m^3)", self.gd_n0)?;
         pos("ISO 8608 length (m)", self.length_m)?;
         pos("ISO 8608 spacing (m)", self.spacing_m)?;
+        // Beyond these no road exists and the synthesis would overflow: refuse at the input.
+        if self.gd_n0 > MAX_GD_N0_M3 {
+            return Err(BusdynError::invalid(
+                "ISO 8608 Gd(n0) (m^3)",
+                self.gd_n0,
+                format!(
+                    "at most {MAX_GD_N0_M3} m^3 (the classes' Gd(n0) run from 16e-6 m^3, A, to \
+                     0.262 m^3, H)"
+                ),
+            ));
+        }
+        let intervals = self.length_m / self.spacing_m;
+        if intervals > 1e8 {
+            return Err(BusdynError::invalid(
+                "ISO 8608 length/spacing",
+                intervals,
+                "at most 10^8 points",
+            ));
+        }
         pos("ISO 8608 n_min (cycles/m)", self.n_min)?;
         if self.seed > crate::defaults::MAX_SEED {
             return Err(BusdynError::invalid(
@@ -203,6 +228,13 @@ impl Iso8608 {
                     "above n_min = {} and at most the Nyquist frequency 1/(2·spacing) = {nyq}",
                     self.n_min
                 ),
+            ));
+        }
+        if self.spacing_m > MAX_SPACING_M {
+            return Err(BusdynError::invalid(
+                "ISO 8608 spacing (m)",
+                self.spacing_m,
+                format!("at most {MAX_SPACING_M} m between points"),
             ));
         }
         if !matches!(self.tracks, 1 | 2) {
