@@ -497,7 +497,7 @@ fn values_beyond_any_road_or_signal_are_refused_at_the_input_with_the_limit() {
             "10^8 points",
         ),
         (
-            vec!["road", "generate", "--class", "A", "--spacing", "50"],
+            vec!["road", "generate", "--class", "A", "--spacing", "20"],
             "at most 10 m",
         ),
         (vec!["frf", "--f-max", "1e308"], "at most 10000 Hz"),
