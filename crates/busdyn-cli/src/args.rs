@@ -17,7 +17,8 @@ use crate::parse::{Choice, Float, Int};
 #[derive(Args, Debug, Clone, Default)]
 pub struct ParamsArgs {
     /// Vehicle parameter file, TOML or JSON (`preset = "ik301"` fills keys it leaves out; an
-    /// optional `[nonlinear]` table, see data/ik301_nonlinear.toml); default: the built-in IK-301.
+    /// optional `[nonlinear]` table, which `simulate` and the time-domain `sweep` run, see
+    /// data/ik301_nonlinear.toml); default: the built-in IK-301.
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
 }

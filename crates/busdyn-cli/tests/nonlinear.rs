@@ -303,3 +303,27 @@ fn bad_nonlinear_tables_name_file_line_and_what_is_allowed() {
         refused(&busdyn(&["params", "--params", &p]), needles);
     }
 }
+
+#[test]
+fn linear_only_commands_refuse_the_nonlinear_table_saying_which_commands_take_it() {
+    for cmd in [
+        vec!["modes"],
+        vec!["frf"],
+        vec!["spectral"],
+        vec!["sweep", "--method", "spectral"],
+    ] {
+        let mut args = cmd.clone();
+        let file = example();
+        args.extend(["--params", file.as_str()]);
+        let o = busdyn(&args);
+        refused(
+            &o,
+            &[
+                "ik301_nonlinear.toml:",
+                "linear model only",
+                "busdyn simulate and sweep",
+            ],
+        );
+        assert!(!stderr(&o).contains("busdyn_core::"), "{}", stderr(&o));
+    }
+}

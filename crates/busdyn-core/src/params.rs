@@ -442,9 +442,10 @@ fn linear_only(
         Some(_) => Err(BusdynError::file(
             source,
             style.line_of_section(text, "nonlinear"),
-            "this file has a [nonlinear] table, which the linear parameter set cannot hold; \
-             load it as a vehicle with nonlinear settings (busdyn_core::Vehicle), whose runs \
-             take the rk4, dopri5 or auto solver",
+            "this file has a [nonlinear] table, and this computation uses the linear model only \
+             (modes, frequency responses, the spectral route, recommendations, validation, the \
+             report); time-domain runs take it (busdyn simulate and sweep; Python simulate and \
+             sweep with nonlinear=...): give a file without the table here",
         )),
     }
 }
