@@ -18,7 +18,7 @@ use super::fuel_sensitivity::{
 use super::key_lines::KeyLines;
 use super::roughness::HDM3_ENVIRONMENT_M;
 use crate::error::{BusdynError, Result};
-use crate::io::{json_message, line_of, read_text};
+use crate::io::read_text;
 use crate::params::{BusParams, PRESETS, param_info};
 use crate::road::{Iso8608, Profile, RoadClass, default_road, profile_from_csv_str};
 use crate::sweep::GROUPS;
@@ -432,10 +432,8 @@ impl Scenario {
     /// Parse a TOML scenario; `source` names the file in messages, and relative paths in it
     /// are taken from the file's directory.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
-        let mut s: Scenario = toml::from_str(text).map_err(|e| {
-            let line = e.span().map_or(0, |sp| line_of(text, sp.start));
-            BusdynError::file(source, line, toml_message(&e))
-        })?;
+        // Errors name the file, the line and the key (`fuel.density_kg_l: invalid type ...`).
+        let mut s: Scenario = crate::io::keyed::from_toml(text, source, UNKNOWN_KEY_HINT)?;
         s.origin = Origin {
             source: Some(source.to_string()),
             lines: KeyLines::of_toml(text),
@@ -445,8 +443,9 @@ impl Scenario {
 
     /// Parse a JSON scenario (the same keys; e.g. a Python dict); `source` names it in messages.
     pub fn from_json_str(text: &str, source: &str) -> Result<Self> {
+        // A null is a key left out here (Python's None), so serde_json reads it directly.
         let mut s: Scenario = serde_json::from_str(text)
-            .map_err(|e| BusdynError::file(source, e.line(), json_message(&e)))?;
+            .map_err(|e| BusdynError::file(source, e.line(), crate::io::keyed::json_message(&e)))?;
         s.origin.source = Some(source.to_string());
         Ok(s)
     }
@@ -620,10 +619,5 @@ pub(super) fn scaled_params(scale: &BTreeMap<String, f64>) -> Vec<&'static str> 
     scale.keys().flat_map(|k| params_of(k)).collect()
 }
 
-fn toml_message(e: &toml::de::Error) -> String {
-    let mut msg = e.message().trim().to_string();
-    if msg.contains("unknown field") {
-        msg.push_str(" (check the spelling; docs/assessment.md lists every key)");
-    }
-    msg
-}
+/// Appended to a message about an unknown key.
+const UNKNOWN_KEY_HINT: &str = " (check the spelling; docs/assessment.md lists every key)";

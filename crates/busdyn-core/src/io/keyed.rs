@@ -72,8 +72,9 @@ fn find_null(v: &serde_json::Value, path: &str) -> Option<String> {
     }
 }
 
-/// serde_json's message without the " at line L column C" it appends.
-fn json_message(e: &serde_json::Error) -> String {
+/// serde_json's message without the " at line L column C" it appends (the line is reported
+/// separately).
+pub(crate) fn json_message(e: &serde_json::Error) -> String {
     let s = e.to_string();
     match s.rfind(" at line ") {
         Some(i) => s[..i].to_string(),

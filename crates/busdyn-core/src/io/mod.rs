@@ -28,13 +28,3 @@ pub use signal::{SignalColumn, read_column, read_column_from};
 pub(crate) fn line_of(text: &str, byte: usize) -> usize {
     text[..byte.min(text.len())].matches('\n').count() + 1
 }
-
-/// A serde_json error without the " at line L column C" it appends (the line is reported
-/// separately).
-pub(crate) fn json_message(e: &serde_json::Error) -> String {
-    let s = e.to_string();
-    match s.rfind(" at line ") {
-        Some(i) => s[..i].to_string(),
-        None => s,
-    }
-}

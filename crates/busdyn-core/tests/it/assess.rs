@@ -919,8 +919,14 @@ fn example_states_every_default_and_its_source() {
 fn scenario_errors_name_the_key_and_the_line() {
     // (edit, key the message must name, text of the line it must point at)
     type Edit = &'static [(&'static str, &'static str)];
-    let cases: [(Edit, &str, &str); 14] = [
+    let cases: [(Edit, &str, &str); 15] = [
         (&[("years = 10", "years = 0")], "years", "years = 0"),
+        // A value of the wrong type names its key, not only "invalid type".
+        (
+            &[("[fuel]", "[fuel]\ndensity_kg_l = \"x\"")],
+            "fuel.density_kg_l",
+            "density_kg_l",
+        ),
         (
             &[(
                 "bus_passes_per_lane_per_day = 200.0",
