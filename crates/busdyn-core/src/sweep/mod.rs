@@ -407,15 +407,7 @@ pub fn run_cases_chunked(
     }
     // Checks the whole spec (threads, axes) before the first chunk runs.
     Plan::check(spec, nonlinear, threads)?;
-    let total = grid_size(&spec.axes);
-    let range = cases.unwrap_or(0..total);
-    if range.start >= range.end || range.end > total {
-        return Err(BusdynError::invalid(
-            "sweep cases",
-            format!("{}..{}", range.start, range.end),
-            format!("a non-empty range of case indices within 0..{total}"),
-        ));
-    }
+    let range = case_range(cases, grid_size(&spec.axes), "sweep cases", "case indices")?;
     let events = grid_has_nonlinear_cases(spec, nonlinear);
     let mut start = range.start;
     while start < range.end {
@@ -525,15 +517,7 @@ impl Plan {
         range: Option<std::ops::Range<usize>>,
     ) -> Result<Self> {
         Self::check(spec, nonlinear, threads)?;
-        let total = grid_size(&spec.axes);
-        let range = range.unwrap_or(0..total);
-        if range.start >= range.end || range.end > total {
-            return Err(BusdynError::invalid(
-                "sweep cases",
-                format!("{}..{}", range.start, range.end),
-                format!("a non-empty range of case indices within 0..{total}"),
-            ));
-        }
+        let range = case_range(range, grid_size(&spec.axes), "sweep cases", "case indices")?;
         let first = range.start;
         let (cases, roads) = prepare(spec, nonlinear, range)?;
         // More workers than cases would only start idle threads.
@@ -634,6 +618,25 @@ impl Plan {
             metrics,
         })
     }
+}
+
+/// `range` (`None`: all of `0..total`) if it is a non-empty part of `0..total`; `name` and
+/// `what` (`case indices`, `grid points`) word the error.
+pub(crate) fn case_range(
+    range: Option<std::ops::Range<usize>>,
+    total: usize,
+    name: &str,
+    what: &str,
+) -> Result<std::ops::Range<usize>> {
+    let range = range.unwrap_or(0..total);
+    if range.start >= range.end || range.end > total {
+        return Err(BusdynError::invalid(
+            name,
+            format!("{}..{}", range.start, range.end),
+            format!("a non-empty range of {what} within 0..{total}"),
+        ));
+    }
+    Ok(range)
 }
 
 /// A pool of 1 to [`MAX_THREADS`] workers and at least one axis: what every kind of sweep needs.

@@ -215,15 +215,12 @@ pub fn run_replicate_points(
         ValueMode::Absolute,
         seeds.iter().map(|&s| s as f64).collect(),
     )?);
-    let total = super::grid_size(&spec.axes);
-    let points = points.unwrap_or(0..total);
-    if points.start >= points.end || points.end > total {
-        return Err(BusdynError::invalid(
-            "sweep grid points",
-            format!("{}..{}", points.start, points.end),
-            format!("a non-empty range of grid points within 0..{total}"),
-        ));
-    }
+    let points = super::case_range(
+        points,
+        super::grid_size(&spec.axes),
+        "sweep grid points",
+        "grid points",
+    )?;
     let p0 = points.start;
     let plan = Plan::new(
         &expanded,
