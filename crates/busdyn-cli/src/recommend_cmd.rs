@@ -8,8 +8,7 @@ use std::path::PathBuf;
 
 use busdyn_core::recommend::{RecommendConfig, RecommendRule, Recommendation, recommend};
 use busdyn_core::sweep::{
-    Axis, SweepControl, SweepMethod, SweepSpec, paper_axes, resolve_threads, run_spectral_sweep,
-    run_sweep_with,
+    SweepControl, SweepMethod, SweepSpec, resolve_threads, run_spectral_sweep, run_sweep_with,
 };
 use busdyn_core::{BusdynError, Result, defaults};
 use busdyn_plot::{Axis as PlotAxis, Scatter};
@@ -90,14 +89,7 @@ pub fn run(a: &RecommendArgs, out: &mut Out) -> Result<()> {
     }
     let threads = resolve_threads(a.threads)?;
     let road = a.road.build()?;
-    let axes = if a.vary.is_empty() {
-        paper_axes(a.steps)?
-    } else {
-        a.vary
-            .iter()
-            .map(|s| Axis::parse(s))
-            .collect::<Result<Vec<_>>>()?
-    };
+    let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
     let spec = SweepSpec {
         params: a.params.load()?,
         road: road.sweep_source(),

@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use busdyn_core::sweep::{Axis, SweepControl, paper_axes, resolve_threads};
+use busdyn_core::sweep::{SweepControl, resolve_threads};
 use busdyn_core::{Result, defaults, io};
 use busdyn_report::{Provenance, Study, build_report};
 use clap::Args;
@@ -40,14 +40,7 @@ pub struct ReportArgs {
 /// Run `busdyn report`; `command_line` is printed in the report's provenance.
 pub fn run(a: &ReportArgs, command_line: &str, out: &mut Out) -> Result<()> {
     let threads = resolve_threads(a.threads)?;
-    let axes = if a.vary.is_empty() {
-        paper_axes(a.steps)?
-    } else {
-        a.vary
-            .iter()
-            .map(|s| Axis::parse(s))
-            .collect::<Result<Vec<_>>>()?
-    };
+    let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
     let study = Study {
         params: a.params.load()?,
         road: a.road.build()?,

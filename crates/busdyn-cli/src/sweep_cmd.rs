@@ -6,7 +6,7 @@ use busdyn_core::assessment::RunMetrics;
 use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
     Axis, ColumnData, PaperGrid, ROWS_SHOWN, SweepControl, SweepDigest, SweepMethod, SweepResult,
-    SweepSpec, Target, heat_maps, paper_axes, resolve_threads, run_sweep_chunked,
+    SweepSpec, Target, heat_maps, resolve_threads, run_sweep_chunked,
 };
 use busdyn_core::{Result, defaults, paper};
 use clap::Args;
@@ -63,14 +63,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     let vehicle = a.params.vehicle()?;
     let road = a.road.build()?;
     let road_label = road.describe();
-    let axes = if a.vary.is_empty() {
-        paper_axes(a.steps)?
-    } else {
-        a.vary
-            .iter()
-            .map(|s| Axis::parse(s))
-            .collect::<Result<Vec<_>>>()?
-    };
+    let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
     if let Some(dir) = a.plot.as_ref().filter(|d| !d.is_dir()) {
         std::fs::create_dir_all(dir).map_err(|e| io::io_error("write", dir, &e))?;
     }

@@ -6,7 +6,7 @@
 use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
     Axis, ColumnData, SPECTRAL_METRICS, SpectralSweepResult, SweepControl, SweepSpec, Target,
-    paper_axes, resolve_threads, run_spectral_sweep,
+    resolve_threads, run_spectral_sweep,
 };
 use busdyn_core::{BusdynError, Result};
 
@@ -32,14 +32,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     let threads = resolve_threads(a.threads)?;
     let params = a.params.load()?;
     let road = a.road.build()?;
-    let axes = if a.vary.is_empty() {
-        paper_axes(a.steps)?
-    } else {
-        a.vary
-            .iter()
-            .map(|s| Axis::parse(s))
-            .collect::<Result<Vec<_>>>()?
-    };
+    let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
     let spec = SweepSpec {
         params,
         road: road.sweep_source(),

@@ -95,6 +95,17 @@ pub fn paper_axes(steps: usize) -> Result<Vec<Axis>> {
     ])
 }
 
+/// The axes of a sweep given as `NAME=VALUES` texts (`Axis::parse`), or the paper's study at
+/// `steps` points per axis when there are none: the rule of `--vary`/`--steps` for every
+/// command that sweeps.
+pub fn axes_or_paper(vary: &[String], steps: usize) -> Result<Vec<Axis>> {
+    if vary.is_empty() {
+        paper_axes(steps)
+    } else {
+        vary.iter().map(|s| Axis::parse(s)).collect()
+    }
+}
+
 /// Memory one case of a sweep holds until the sweep returns, bytes (its parameters, metrics
 /// and grid position, with room for the allocator).
 const BYTES_PER_CASE: f64 = (2 * std::mem::size_of::<CaseResult>() + 64) as f64;
