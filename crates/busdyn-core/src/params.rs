@@ -445,7 +445,8 @@ fn linear_only(
             "this file has a [nonlinear] table, and this computation uses the linear model only \
              (modes, frequency responses, the spectral route, recommendations, validation, the \
              report); time-domain runs take it (busdyn simulate and sweep; Python simulate and \
-             sweep with nonlinear=...): give a file without the table here",
+             sweep with nonlinear=...; in Rust, Vehicle::from_path): give a file without the \
+             table here",
         )),
     }
 }

@@ -62,7 +62,10 @@ fn the_linear_loader_refuses_a_nonlinear_file_and_says_why() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.starts_with("nl.toml:7:") && e.contains("[nonlinear]") && e.contains("Vehicle"),
+        e.starts_with("nl.toml:7:")
+            && e.contains("[nonlinear]")
+            && e.contains("linear model only")
+            && e.contains("Vehicle::from_path"),
         "{e}"
     );
 }
