@@ -40,7 +40,8 @@ pub struct SweepArgs {
     /// Write every case as a CSV row.
     #[arg(long, short, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
-    /// Write SVG and PNG heat maps of a_w, DLC and CF into this folder (2-axis grids).
+    /// Write SVG and PNG heat maps of a_w, DLC and CF into this folder (2-axis grids; with
+    /// `--method spectral` a_w and DLC, as `aw_spectral`, ...).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
     /// time: time-domain runs (every metric); spectral: the stationary response to the road's

@@ -22,12 +22,8 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
             "no --replicates (the spectral response is the ensemble mean itself, not a sample)",
         ));
     }
-    if a.plot.is_some() {
-        return Err(BusdynError::invalid(
-            "--plot with --method spectral",
-            "given",
-            "no --plot (heat maps are drawn for the time-domain sweep; write --out and plot the CSV)",
-        ));
+    if let Some(dir) = a.plot.as_ref().filter(|d| !d.is_dir()) {
+        std::fs::create_dir_all(dir).map_err(|e| io::io_error("write", dir, &e))?;
     }
     let threads = resolve_threads(a.threads)?;
     let params = a.params.load()?;
@@ -82,6 +78,16 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
             r.absent_columns.join(" ")
         );
         io::write_file(path, |w| csv_out::write_table(w, &comment, &r.columns()))?;
+    }
+    if let Some(dir) = &a.plot {
+        let maps = busdyn_report::spectral_heat_maps(&r, &r.road.describe())?;
+        if let Some(why) = maps.skipped {
+            writeln!(out, "--plot: {why}; none written")?;
+        }
+        for f in &maps.figures {
+            let (svg, png) = busdyn_report::write_figure(&f.figure, dir, &f.stem)?;
+            writeln!(out, "wrote {} and {}", svg.display(), png.display())?;
+        }
     }
     print_grid_or_rows(out, &r)?;
     if let Some(path) = &a.out {

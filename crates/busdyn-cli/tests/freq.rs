@@ -306,3 +306,53 @@ fn bad_inputs_exit_2_naming_the_value() {
         &["road profile", "ISO 8608"],
     );
 }
+
+// `sweep --method spectral --plot`: the maps of what the spectral route has (a_w, DLC per
+// axle; no crest factor), under their own names, beside the CSV of the same cases (the map's
+// values are checked against the sweep in busdyn-report's heat_maps tests).
+#[test]
+fn spectral_sweeps_draw_the_maps_of_what_they_compute() {
+    let dir = std::env::temp_dir().join(format!("busdyn-spectral-maps-{}", std::process::id()));
+    let csv = dir.with_extension("csv");
+    let o = Command::new(env!("CARGO_BIN_EXE_busdyn"))
+        .args([
+            "sweep",
+            "--method",
+            "spectral",
+            "--vary",
+            "stiffness=-50,0,50",
+            "--vary",
+            "damping=-50,0,50",
+            "--plot",
+            dir.to_str().unwrap(),
+            "--out",
+            csv.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for stem in ["aw_spectral", "dlc_front_spectral", "dlc_rear_spectral"] {
+        for ext in ["svg", "png"] {
+            assert!(dir.join(format!("{stem}.{ext}")).exists(), "{stem}.{ext}");
+        }
+    }
+    assert!(!dir.join("cf_front_spectral.svg").exists());
+    let svg = std::fs::read_to_string(dir.join("aw_spectral.svg")).unwrap();
+    assert!(svg.contains("(spectral)"), "title");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let j = header.iter().position(|h| *h == "aw_m_s2").unwrap();
+    let aw: Vec<f64> = lines
+        .map(|l| l.split(',').nth(j).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(aw.len(), 9);
+    let (lo, hi) = aw
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    assert!(lo < hi && lo > 0.0);
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_file(&csv);
+}

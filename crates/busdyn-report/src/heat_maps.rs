@@ -5,8 +5,8 @@
 
 use busdyn_core::Result;
 use busdyn_core::sweep::{
-    Axis, AxisValues, ReplicateResult, SweepResult, SweptMetric, heat_maps as mapped_metrics,
-    paper_axes_of,
+    Axis, AxisValues, ReplicateResult, SPECTRAL_METRICS, SpectralSweepResult, SweepResult,
+    SweptMetric, heat_maps as mapped_metrics, paper_axes_of,
 };
 use busdyn_plot::{Field, HeatMap, HeatPanel};
 
@@ -105,6 +105,30 @@ pub fn heat_maps_of(
     value: &dyn Fn(&SweptMetric, &[usize]) -> f64,
     road_label: &str,
 ) -> Result<HeatMaps> {
+    maps_of(axes, &|m, c| Some(value(m, c)), road_label, "", "")
+}
+
+/// The heat maps of a spectral sweep (`busdyn sweep --method spectral --plot`): a_w and the DLC
+/// per axle, the metrics the spectral route has (no crest factor), stems `aw_spectral`, ….
+pub fn spectral_heat_maps(result: &SpectralSweepResult, road_label: &str) -> Result<HeatMaps> {
+    let value = |metric: &SweptMetric, coords: &[usize]| {
+        let m = SPECTRAL_METRICS
+            .iter()
+            .find(|s| s.column == metric.column)?;
+        Some((m.get)(&result.at(coords)?.result))
+    };
+    maps_of(&result.axes, &value, road_label, "_spectral", " (spectral)")
+}
+
+/// The maps of the metrics `value` has (`None` at the first grid point: not mapped), stems
+/// with `stem_suffix`, titles with `title_suffix`.
+fn maps_of(
+    axes: &[Axis],
+    value: &dyn Fn(&SweptMetric, &[usize]) -> Option<f64>,
+    road_label: &str,
+    stem_suffix: &str,
+    title_suffix: &str,
+) -> Result<HeatMaps> {
     let grid = match Grid::of(axes) {
         Ok(g) => g,
         Err(why) => {
@@ -116,22 +140,38 @@ pub fn heat_maps_of(
     };
     let mut figures = Vec::new();
     for metric in mapped_metrics() {
+        if value(metric, &[0, 0]).is_none() {
+            continue;
+        }
         let stem = metric
             .heat_map
             .expect("heat_maps() lists metrics with a map");
-        let z = grid.field(|i, j| value(metric, &[i, j]));
+        let z = grid.field(|i, j| value(metric, &[i, j]).unwrap_or(f64::NAN));
         let field = Field {
             x: &grid.x,
             y: &grid.y,
             z: &z,
         };
-        let fig = HeatMap::new(title(metric), grid.x_label.as_str(), grid.y_label.as_str())
-            .panel(HeatPanel::new(field, metric.axis_label).subtitle(road_subtitle(road_label)))
-            .draw()
-            .map_err(plot_error)?;
+        let fig = HeatMap::new(
+            format!("{}{title_suffix}", title(metric)),
+            grid.x_label.as_str(),
+            grid.y_label.as_str(),
+        )
+        .panel(HeatPanel::new(field, metric.axis_label).subtitle(road_subtitle(road_label)))
+        .draw()
+        .map_err(plot_error)?;
         figures.push(NamedFigure {
-            stem: stem.to_string(),
-            caption: format!("{} over the grid ({}).", metric.title, metric.axis_label),
+            stem: format!("{stem}{stem_suffix}"),
+            caption: format!(
+                "{} over the grid ({}){}.",
+                metric.title,
+                metric.axis_label,
+                if stem_suffix.is_empty() {
+                    ""
+                } else {
+                    ", by the spectral route (the stationary response to the road's spectrum)"
+                }
+            ),
             paper_figure: metric.paper_figure,
             panels: vec![range(metric.axis_label, &z)],
             figure: fig,
@@ -250,6 +290,38 @@ mod tests {
             SweepControl::default(),
         )
         .unwrap()
+    }
+
+    // The spectral maps are the spectral sweep's own a_w and DLC over the grid, and there is no
+    // crest-factor map (the spectral route has no peaks).
+    #[test]
+    fn spectral_maps_hold_the_spectral_sweeps_values() {
+        let spec = SweepSpec {
+            params: BusParams::ik301(),
+            road: RoadSource::Synthetic(RoadSpec::default_road()),
+            run: RunConfig::default(),
+            axes: vec![
+                Axis::parse("stiffness=-50,0,50").unwrap(),
+                Axis::parse("damping=-50,50").unwrap(),
+            ],
+        };
+        let r = busdyn_core::sweep::run_spectral_sweep(&spec, 2, SweepControl::default()).unwrap();
+        let maps = spectral_heat_maps(&r, "test road").unwrap();
+        let stems: Vec<&str> = maps.figures.iter().map(|f| f.stem.as_str()).collect();
+        assert_eq!(
+            stems,
+            ["aw_spectral", "dlc_front_spectral", "dlc_rear_spectral"]
+        );
+        let aw: Vec<f64> = r.cases.iter().map(|c| c.result.aw_m_s2).collect();
+        let lo = aw.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = aw.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!(
+            (maps.figures[0].panels[0].min, maps.figures[0].panels[0].max),
+            (lo, hi)
+        );
+        let dlc: Vec<f64> = r.cases.iter().map(|c| c.result.dlc_rear).collect();
+        let top = dlc.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!(maps.figures[2].panels[0].max, top);
     }
 
     // The panels hold the core's summaries: the mean panel is the replicate mean at each grid

@@ -20,7 +20,7 @@ pub mod run_figures;
 pub mod study;
 
 pub use figures::{NamedFigure, PanelRange, plot_error, write_figure};
-pub use heat_maps::{HeatMaps, heat_maps, heat_maps_of, replicate_heat_maps};
+pub use heat_maps::{HeatMaps, heat_maps, heat_maps_of, replicate_heat_maps, spectral_heat_maps};
 pub use overlays::sweep_overlays;
 pub use run_figures::{road_figure, run_figures};
 pub use study::{Provenance, Study, StudyReport, build_report};
