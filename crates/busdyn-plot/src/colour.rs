@@ -62,9 +62,16 @@ pub const OKABE_ITO: [Colour; 8] = [
 /// Line colours cycle through the first seven Okabe–Ito colours.
 const LINE_COLOURS: usize = 7;
 
-/// Dash patterns for lines (px, on/off): solid, dashed, dotted, dash-dot. Four patterns against
-/// seven colours (coprime) give 28 distinct looks before one repeats.
-pub const DASHES: [&[f64]; 4] = [&[], &[7.0, 4.0], &[1.5, 3.0], &[8.0, 3.0, 1.5, 3.0]];
+/// Dash patterns for lines (px, on/off): solid, dashed, dotted, dash-dot, long dash. Five
+/// patterns, so the paper's five levels of a one-at-a-time line (Figs. 6-11) each have their
+/// own, against seven colours (coprime) give 35 distinct looks before one repeats.
+pub const DASHES: [&[f64]; 5] = [
+    &[],
+    &[7.0, 4.0],
+    &[1.5, 3.0],
+    &[8.0, 3.0, 1.5, 3.0],
+    &[14.0, 4.0],
+];
 
 /// Colour of the `k`-th line of a chart.
 pub fn line_colour(k: usize) -> Colour {
@@ -110,14 +117,17 @@ mod tests {
     }
 
     #[test]
-    fn line_styles_differ_for_neighbours_and_repeat_after_28() {
-        for k in 0..27 {
+    fn line_styles_differ_for_neighbours_and_repeat_after_35() {
+        for k in 0..34 {
             assert!(line_colour(k) != line_colour(k + 1) && line_dash(k) != line_dash(k + 1));
         }
-        let looks: std::collections::HashSet<(Colour, usize)> = (0..28)
+        let looks: std::collections::HashSet<(Colour, usize)> = (0..35)
             .map(|k| (line_colour(k), k % DASHES.len()))
             .collect();
-        assert_eq!(looks.len(), 28);
+        assert_eq!(looks.len(), 35);
+        // The five levels of a one-at-a-time line all differ in dash as well as colour.
+        let dashes: std::collections::HashSet<&[f64]> = (0..5).map(line_dash).collect();
+        assert_eq!(dashes.len(), 5);
         assert_eq!(Colour::rgb(0, 0x72, 0xb2).to_string(), "#0072b2");
         assert_eq!(tint(Colour::BLACK, 0.5), Colour::rgb(128, 128, 128));
     }
