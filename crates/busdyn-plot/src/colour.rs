@@ -126,7 +126,8 @@ mod tests {
             .collect();
         assert_eq!(looks.len(), 35);
         // The five levels of a one-at-a-time line all differ in dash as well as colour.
-        let dashes: std::collections::HashSet<&[f64]> = (0..5).map(line_dash).collect();
+        let dashes: std::collections::HashSet<String> =
+            (0..5).map(|k| format!("{:?}", line_dash(k))).collect();
         assert_eq!(dashes.len(), 5);
         assert_eq!(Colour::rgb(0, 0x72, 0xb2).to_string(), "#0072b2");
         assert_eq!(tint(Colour::BLACK, 0.5), Colour::rgb(128, 128, 128));
