@@ -48,15 +48,7 @@ pub fn run(a: &ReportArgs, command_line: &str, out: &mut Out) -> Result<()> {
         axes,
         threads,
     };
-    // An input file must not be overwritten by the report.
-    let mut outputs = vec![("--out", a.out.as_path())];
-    if let Some(p) = &a.params.params {
-        outputs.push(("--params", p.as_path()));
-    }
-    if let Some(p) = &a.road.road {
-        outputs.push(("--road", p.as_path()));
-    }
-    io::check_distinct_outputs(&outputs)?;
+    // No input is overwritten by the report: the command's input scope refuses it (core io).
     let started = std::time::Instant::now();
     let report = build_report(
         &study,

@@ -97,11 +97,10 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
         cancel: Some(crate::interrupt_flag()),
     };
     let started = std::time::Instant::now();
-    // A grid of one chunk is kept whole (the paper's grids print every case); a larger one
-    // streams its rows into --out chunk by chunk and keeps only what the tables and figures
-    // need, so memory does not grow with the grid.
+    // The rows stream into --out chunk by chunk; the digest keeps what the tables and figures
+    // need (every case of a grid small enough to print whole), so memory does not grow with
+    // the grid.
     let chunk = defaults::SWEEP_CHUNK_CASES;
-    let mut whole: Option<SweepResult> = None;
     let mut digest = SweepDigest::new(&spec.axes, a.plot.is_some());
     let comment = format!("busdyn sweep: road: {road_label}");
     let mut run_all = |mut csv: Option<&mut dyn std::io::Write>| -> Result<()> {
@@ -109,6 +108,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
         run_sweep_chunked(
             &spec,
             &vehicle.nonlinear,
+            None,
             threads,
             chunk,
             control,
@@ -122,11 +122,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
                     }
                 }
                 first = false;
-                if total <= chunk {
-                    whole = Some(part);
-                } else {
-                    digest.take(part);
-                }
+                digest.take(part);
                 Ok(())
             },
         )
@@ -141,7 +137,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     }
     ran?;
     let secs = started.elapsed().as_secs_f64();
-    let result = whole.unwrap_or_else(|| digest.kept());
+    let result = digest.kept();
     writeln!(
         out,
         "busdyn sweep: {total} cases on {} thread(s) in {secs:.3} s ({:.0} runs/s)",
@@ -174,15 +170,11 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     )?;
     writeln!(out)?;
     if let Some(dir) = &a.plot {
-        let maps = if total <= chunk {
-            busdyn_report::heat_maps(&result, &road_label)?
-        } else {
-            busdyn_report::heat_maps_of(
-                &spec.axes,
-                &|m, c| digest.mapped_value(m, c).unwrap_or(f64::NAN),
-                &road_label,
-            )?
-        };
+        let maps = busdyn_report::heat_maps_of(
+            &spec.axes,
+            &|m, c| digest.mapped_value(m, c).unwrap_or(f64::NAN),
+            &road_label,
+        )?;
         crate::sweep_plots::write(&spec, &result, maps, &road_label, dir, out)?;
     }
     match PaperGrid::of(&result) {
@@ -194,6 +186,11 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     }
     Ok(())
 }
+
+/// Most points per axis of a grid printed whole; the sweep keeps only its first
+/// [`ROWS_SHOWN`] rows (and the lines through nominal), so a printed grid must fit in them.
+pub(crate) const GRID_PRINTED_MAX: usize = 11;
+const _: () = assert!(GRID_PRINTED_MAX * GRID_PRINTED_MAX <= ROWS_SHOWN);
 
 fn varies_nonlinear(axes: &[Axis]) -> bool {
     axes.iter()
@@ -280,7 +277,7 @@ fn print_paper_study(out: &mut Out, g: &PaperGrid) -> Result<()> {
             writeln!(out)?;
         }
     }
-    if g.stiffness.len() > 11 || g.damping.len() > 11 {
+    if g.stiffness.len() > GRID_PRINTED_MAX || g.damping.len() > GRID_PRINTED_MAX {
         writeln!(
             out,
             "(full grids: {} x {} - see --out and --plot)",

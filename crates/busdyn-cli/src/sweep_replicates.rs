@@ -84,7 +84,10 @@ pub fn run(
         })?;
     }
     match PaperGrid::of(&result.first) {
-        Some(g) if g.stiffness.len() <= 11 && g.damping.len() <= 11 => {
+        Some(g)
+            if g.stiffness.len() <= crate::sweep_cmd::GRID_PRINTED_MAX
+                && g.damping.len() <= crate::sweep_cmd::GRID_PRINTED_MAX =>
+        {
             print_grids(out, &result, &g)?
         }
         _ => print_rows(out, &result)?,

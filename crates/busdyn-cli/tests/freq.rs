@@ -314,23 +314,19 @@ fn bad_inputs_exit_2_naming_the_value() {
 fn spectral_sweeps_draw_the_maps_of_what_they_compute() {
     let dir = std::env::temp_dir().join(format!("busdyn-spectral-maps-{}", std::process::id()));
     let csv = dir.with_extension("csv");
-    let o = Command::new(env!("CARGO_BIN_EXE_busdyn"))
-        .args([
-            "sweep",
-            "--method",
-            "spectral",
-            "--vary",
-            "stiffness=-50,0,50",
-            "--vary",
-            "damping=-50,0,50",
-            "--plot",
-            dir.to_str().unwrap(),
-            "--out",
-            csv.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&[
+        "sweep",
+        "--method",
+        "spectral",
+        "--vary",
+        "stiffness=-50,0,50",
+        "--vary",
+        "damping=-50,0,50",
+        "--plot",
+        s(&dir),
+        "--out",
+        s(&csv),
+    ]);
     for stem in ["aw_spectral", "dlc_front_spectral", "dlc_rear_spectral"] {
         for ext in ["svg", "png"] {
             assert!(dir.join(format!("{stem}.{ext}")).exists(), "{stem}.{ext}");

@@ -21,6 +21,16 @@ pub struct HeatMaps {
     pub skipped: Option<&'static str>,
 }
 
+impl HeatMaps {
+    /// No maps, and why.
+    fn skipped(why: &'static str) -> Self {
+        Self {
+            figures: Vec::new(),
+            skipped: Some(why),
+        }
+    }
+}
+
 /// The two axes of a mapped grid: values and labels.
 struct Grid {
     x: Vec<f64>,
@@ -52,6 +62,15 @@ impl Grid {
                 _ => Err("heat maps need two numeric axes (not class)"),
             },
             _ => Err("heat maps need a grid of exactly two numeric axes"),
+        }
+    }
+
+    /// The values `z` (as [`Self::field`] orders them) over this grid.
+    fn over<'a>(&'a self, z: &'a [f64]) -> Field<'a> {
+        Field {
+            x: &self.x,
+            y: &self.y,
+            z,
         }
     }
 
@@ -131,12 +150,7 @@ fn maps_of(
 ) -> Result<HeatMaps> {
     let grid = match Grid::of(axes) {
         Ok(g) => g,
-        Err(why) => {
-            return Ok(HeatMaps {
-                figures: Vec::new(),
-                skipped: Some(why),
-            });
-        }
+        Err(why) => return Ok(HeatMaps::skipped(why)),
     };
     let mut figures = Vec::new();
     for metric in mapped_metrics() {
@@ -147,17 +161,12 @@ fn maps_of(
             .heat_map
             .expect("heat_maps() lists metrics with a map");
         let z = grid.field(|i, j| value(metric, &[i, j]).unwrap_or(f64::NAN));
-        let field = Field {
-            x: &grid.x,
-            y: &grid.y,
-            z: &z,
-        };
         let fig = HeatMap::new(
             format!("{}{title_suffix}", title(metric)),
             grid.x_label.as_str(),
             grid.y_label.as_str(),
         )
-        .panel(HeatPanel::new(field, metric.axis_label).subtitle(road_subtitle(road_label)))
+        .panel(HeatPanel::new(grid.over(&z), metric.axis_label).subtitle(road_subtitle(road_label)))
         .draw()
         .map_err(plot_error)?;
         figures.push(NamedFigure {
@@ -189,12 +198,7 @@ fn maps_of(
 pub fn replicate_heat_maps(result: &ReplicateResult, road_label: &str) -> Result<HeatMaps> {
     let grid = match Grid::of(&result.first.axes) {
         Ok(g) => g,
-        Err(why) => {
-            return Ok(HeatMaps {
-                figures: Vec::new(),
-                skipped: Some(why),
-            });
-        }
+        Err(why) => return Ok(HeatMaps::skipped(why)),
     };
     let n = result.replicates;
     let mut figures = Vec::new();
@@ -217,26 +221,10 @@ pub fn replicate_heat_maps(result: &ReplicateResult, road_label: &str) -> Result
             grid.y_label.as_str(),
         )
         .panel(
-            HeatPanel::new(
-                Field {
-                    x: &grid.x,
-                    y: &grid.y,
-                    z: &mean,
-                },
-                metric.axis_label,
-            )
-            .subtitle(road_subtitle(road_label)),
+            HeatPanel::new(grid.over(&mean), metric.axis_label).subtitle(road_subtitle(road_label)),
         )
         .panel(
-            HeatPanel::new(
-                Field {
-                    x: &grid.x,
-                    y: &grid.y,
-                    z: &width,
-                },
-                width_label,
-            )
-            .subtitle(format!(
+            HeatPanel::new(grid.over(&width), width_label).subtitle(format!(
                 "relative width of the 95 % confidence interval of the mean (Student t, {} dof)",
                 n - 1
             )),

@@ -46,17 +46,25 @@ impl Drop for InputScope {
 }
 
 fn remember_input(path: &Path) {
-    if let (Some(v), Ok(c)) = (inputs().as_mut(), std::fs::canonicalize(path)) {
+    // Only inside a scope, so a library read costs no extra system call.
+    let mut guard = inputs();
+    if let Some(v) = guard.as_mut()
+        && let Ok(c) = std::fs::canonicalize(path)
+    {
         v.push(c);
     }
 }
 
 /// Refuse to write `target` (the resolved `path`) if it is an input of the open scope.
 fn refuse_input(path: &Path, target: &Path) -> Result<()> {
+    let guard = inputs();
+    let Some(read) = guard.as_ref().filter(|v| !v.is_empty()) else {
+        return Ok(());
+    };
     let Ok(c) = std::fs::canonicalize(target) else {
         return Ok(()); // a new file is nobody's input
     };
-    if inputs().as_ref().is_some_and(|v| v.contains(&c)) {
+    if read.contains(&c) {
         return Err(BusdynError::invalid(
             "output file",
             path.display(),

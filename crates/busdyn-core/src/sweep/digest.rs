@@ -4,7 +4,9 @@
 //! case (8 bytes each).
 
 use super::paper_grid::{nominal_index, paper_axes_of};
-use super::{Axis, AxisValues, CaseResult, SweepResult, SweptMetric, heat_maps as mapped_metrics};
+use super::{
+    Axis, AxisValues, CaseResult, SweepResult, SweptMetric, grid_index, heat_maps as mapped_metrics,
+};
 
 /// Rows a printed sweep table shows; the others are in the CSV.
 pub const ROWS_SHOWN: usize = 200;
@@ -21,6 +23,8 @@ pub struct SweepDigest {
     /// The mapped metrics of every case, `[case][metric]` flattened, for a grid of two numeric
     /// axes when heat maps were asked for.
     mapped: Option<Vec<f64>>,
+    /// Number of mapped metrics (a row of `mapped`).
+    n_mapped: usize,
 }
 
 impl SweepDigest {
@@ -39,6 +43,7 @@ impl SweepDigest {
             nominal,
             kept: Vec::new(),
             mapped: (maps && numeric_pair).then(Vec::new),
+            n_mapped: mapped_metrics().count(),
         }
     }
 
@@ -79,11 +84,7 @@ impl SweepDigest {
     pub fn mapped_value(&self, metric: &SweptMetric, coords: &[usize]) -> Option<f64> {
         let mapped = self.mapped.as_ref()?;
         let k = mapped_metrics().position(|m| m.column == metric.column)?;
-        let dims: Vec<usize> = self.axes.iter().map(Axis::len).collect();
-        if coords.len() != dims.len() || coords.iter().zip(&dims).any(|(c, d)| c >= d) {
-            return None;
-        }
-        let idx = coords.iter().zip(&dims).fold(0, |acc, (c, d)| acc * d + c);
-        mapped.get(idx * mapped_metrics().count() + k).copied()
+        let idx = grid_index(&self.axes, coords)?;
+        mapped.get(idx * self.n_mapped + k).copied()
     }
 }

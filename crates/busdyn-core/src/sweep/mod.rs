@@ -235,11 +235,7 @@ impl SweepResult {
 
     /// The case at grid coordinates `coords`, if this result holds it.
     pub fn at(&self, coords: &[usize]) -> Option<&CaseResult> {
-        let dims: Vec<usize> = self.axes.iter().map(Axis::len).collect();
-        if coords.len() != dims.len() || coords.iter().zip(&dims).any(|(c, d)| c >= d) {
-            return None;
-        }
-        let idx = coords.iter().zip(&dims).fold(0, |acc, (c, d)| acc * d + c);
+        let idx = grid_index(&self.axes, coords)?;
         // By grid index: a chunk (run_sweep_cases) or the kept cases of a chunked sweep hold
         // only some of the grid.
         let k = self.cases.binary_search_by_key(&idx, |c| c.index).ok()?;
@@ -363,6 +359,17 @@ pub fn run_nonlinear_sweep(
     run_sweep_cases(spec, nonlinear, None, threads, control)
 }
 
+/// Grid-order index (first axis slowest) of the case at `coords` on `axes`, or `None` for
+/// coordinates outside the grid.
+pub fn grid_index(axes: &[Axis], coords: &[usize]) -> Option<usize> {
+    if coords.len() != axes.len() {
+        return None;
+    }
+    axes.iter()
+        .zip(coords)
+        .try_fold(0, |acc, (a, &c)| (c < a.len()).then(|| acc * a.len() + c))
+}
+
 /// Number of cases of the grid of `axes` (the product of their lengths).
 pub fn grid_size(axes: &[Axis]) -> usize {
     axes.iter().map(Axis::len).product()
@@ -383,24 +390,12 @@ pub fn run_sweep_cases(
     plan.run(spec, control, events, (0, plan.cases.len()))
 }
 
-/// [`run_nonlinear_sweep`] in consecutive chunks of `chunk_cases` cases (grid order), each
-/// handed to `sink` as soon as it is done and dropped before the next starts: the memory a
-/// sweep holds is one chunk's rows whatever the grid's size. The chunks, concatenated, are the
-/// whole sweep's rows (same `index`, values and columns); an error in `sink` or in a case stops
-/// the sweep there.
+/// [`run_nonlinear_sweep`] over the cases `cases` (grid order; `None`: all) in consecutive
+/// chunks of `chunk_cases` cases, each handed to `sink` as soon as it is done and dropped
+/// before the next starts: the memory a sweep holds is one chunk's rows whatever the grid's
+/// size. The chunks, concatenated, are the sweep's rows (same `index`, values and columns); an
+/// error in `sink` or in a case stops the sweep there.
 pub fn run_sweep_chunked(
-    spec: &SweepSpec,
-    nonlinear: &Nonlinear,
-    threads: usize,
-    chunk_cases: usize,
-    control: SweepControl<'_>,
-    sink: &mut dyn FnMut(SweepResult) -> Result<()>,
-) -> Result<()> {
-    run_cases_chunked(spec, nonlinear, None, threads, chunk_cases, control, sink)
-}
-
-/// [`run_sweep_chunked`] over the cases `cases` of the grid only (`None`: all).
-pub fn run_cases_chunked(
     spec: &SweepSpec,
     nonlinear: &Nonlinear,
     cases: Option<std::ops::Range<usize>>,
@@ -416,18 +411,22 @@ pub fn run_cases_chunked(
             "at least 1 case per chunk",
         ));
     }
-    // Checks the whole spec (threads, axes) before the first chunk runs.
-    Plan::check(spec, nonlinear, threads)?;
     let range = case_range(cases, grid_size(&spec.axes), "sweep cases", "case indices")?;
     let events = grid_has_nonlinear_cases(spec, nonlinear);
+    // One plan (checks, worker pool, shared wheel inputs) for every chunk; only the cases and
+    // their roads are prepared per chunk.
     let mut start = range.start;
-    while start < range.end {
-        let end = range.end.min(start + chunk_cases);
-        let plan = Plan::new(spec, nonlinear, threads, Some(start..end))?;
+    let mut end = range.end.min(start + chunk_cases);
+    let mut plan = Plan::new(spec, nonlinear, threads, Some(start..end))?;
+    loop {
         sink(plan.run(spec, control, events, (start - range.start, range.len()))?)?;
+        if end == range.end {
+            return Ok(());
+        }
         start = end;
+        end = range.end.min(start + chunk_cases);
+        plan.load(spec, nonlinear, start..end)?;
     }
-    Ok(())
 }
 
 /// Memory one row of a sweep table holds, bytes (its numeric columns and the comfort label,
@@ -435,7 +434,7 @@ pub fn run_cases_chunked(
 const BYTES_PER_TABLE_ROW: f64 = 1024.0;
 
 /// The table ([`SweepResult::columns`]) of the cases `cases` of the sweep (`None`: all), built
-/// chunk by chunk ([`run_cases_chunked`]) so that only the table, about 0.4 kB a row, is ever
+/// chunk by chunk ([`run_sweep_chunked`]) so that only the table, about 0.4 kB a row, is ever
 /// held, not every case's full result (about 3.3 kB while a sweep collects it).
 pub fn run_sweep_table(
     spec: &SweepSpec,
@@ -452,7 +451,7 @@ pub fn run_sweep_table(
          with Parquet parts), or split the grid",
     )?;
     let mut table: Vec<(String, ColumnData)> = Vec::new();
-    run_cases_chunked(
+    run_sweep_chunked(
         spec,
         nonlinear,
         cases,
@@ -556,6 +555,21 @@ impl Plan {
             pool,
             shared_input,
         })
+    }
+
+    /// Make the plan run the cases `range` (within the grid) instead, keeping its worker pool
+    /// and the shared wheel inputs: the next chunk of a chunked sweep.
+    fn load(
+        &mut self,
+        spec: &SweepSpec,
+        nonlinear: &Nonlinear,
+        range: std::ops::Range<usize>,
+    ) -> Result<()> {
+        self.first = range.start;
+        // The previous chunk's cases go first, so two chunks are never held at once.
+        self.cases = Vec::new();
+        (self.cases, self.roads) = prepare(spec, nonlinear, range)?;
+        Ok(())
     }
 
     /// Run every case of the plan under `control`, as rows of a sweep with (or without) the

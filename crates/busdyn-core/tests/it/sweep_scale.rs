@@ -199,8 +199,8 @@ fn the_95_percent_interval_covers_the_long_run_mean_at_the_expected_rate() {
 fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need() {
     use busdyn_core::nonlinear::Nonlinear;
     use busdyn_core::sweep::{
-        ColumnData, PaperGrid, ROWS_SHOWN, SweepDigest, heat_maps, run_cases_chunked,
-        run_sweep_cases, run_sweep_chunked, run_sweep_table,
+        ColumnData, PaperGrid, ROWS_SHOWN, SweepDigest, heat_maps, run_sweep_cases,
+        run_sweep_chunked, run_sweep_table,
     };
     let concat = |parts: &[Vec<(String, ColumnData)>]| {
         let mut all = parts[0].clone();
@@ -237,6 +237,7 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
         run_sweep_chunked(
             s,
             &Nonlinear::default(),
+            None,
             2,
             chunk,
             SweepControl::default(),
@@ -252,6 +253,10 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
         let kept = digest.kept();
         let shown = ROWS_SHOWN.min(whole.cases.len());
         assert!(kept.cases.iter().take(shown).map(|c| c.index).eq(0..shown));
+        // The paper grid must be seen as one in both, or its checks below would be skipped.
+        let is_paper = std::ptr::eq(s, &paper_grid);
+        assert_eq!(PaperGrid::of(&whole).is_some(), is_paper);
+        assert_eq!(PaperGrid::of(&kept).is_some(), is_paper);
         if let (Some(g), Some(k)) = (PaperGrid::of(&whole), PaperGrid::of(&kept)) {
             let (ws, ks) = (g.slices().unwrap(), k.slices().unwrap());
             for (w, k) in ws.iter().zip(&ks) {
@@ -277,7 +282,7 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
     .unwrap()
     .columns();
     let mut pieces = Vec::new();
-    run_cases_chunked(
+    run_sweep_chunked(
         &paper_grid,
         &Nonlinear::default(),
         Some(3..17),
@@ -319,6 +324,7 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
         run_sweep_chunked(
             &nonlinear_grid,
             &Nonlinear::default(),
+            None,
             1,
             3,
             SweepControl::default(),
@@ -343,6 +349,7 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
     let e = run_sweep_chunked(
         &paper_grid,
         &Nonlinear::default(),
+        None,
         1,
         5,
         SweepControl::default(),
@@ -357,6 +364,7 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
         run_sweep_chunked(
             &paper_grid,
             &Nonlinear::default(),
+            None,
             1,
             0,
             SweepControl::default(),
