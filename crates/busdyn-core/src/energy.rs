@@ -12,7 +12,7 @@
 use serde::Serialize;
 
 use crate::excitation::SampledInput;
-use crate::model::{Input, NQ, State, Vec6};
+use crate::model::{Input, NQ, NU, NX, State, Vec6};
 use crate::nonlinear::{LinkLaw, NL, SpringLaw, compressions, link};
 use crate::params::BusParams;
 
@@ -130,16 +130,22 @@ fn hermite(y0: f64, d0: f64, y1: f64, d1: f64, t: f64) -> f64 {
         + (t3 - t2) * d1
 }
 
-/// `∫₀¹ p(τ)² dτ` of the cubic Hermite interpolant (the Hermite mass matrix / 420).
-#[inline]
-fn hermite_square_integral(y0: f64, d0: f64, y1: f64, d1: f64) -> f64 {
-    (156.0 * (y0 * y0 + y1 * y1)
+/// `420 ∫₀¹ p(τ)² dτ` of the cubic Hermite interpolant (the Hermite mass matrix's quadratic
+/// form); sums of it are divided by 420 once, at the end.
+#[inline(always)]
+fn hermite_square_420(y0: f64, d0: f64, y1: f64, d1: f64) -> f64 {
+    156.0 * (y0 * y0 + y1 * y1)
         + 4.0 * (d0 * d0 + d1 * d1)
         + 44.0 * (y0 * d0 - y1 * d1)
         + 108.0 * y0 * y1
         + 26.0 * (d0 * y1 - y0 * d1)
-        - 6.0 * d0 * d1)
-        / 420.0
+        - 6.0 * d0 * d1
+}
+
+/// `∫₀¹ p(τ)² dτ` of the cubic Hermite interpolant (the Hermite mass matrix / 420).
+#[inline]
+fn hermite_square_integral(y0: f64, d0: f64, y1: f64, d1: f64) -> f64 {
+    hermite_square_420(y0, d0, y1, d1) / 420.0
 }
 
 /// Streams the samples of a run and accumulates dissipation, road work and stored energy.
@@ -155,6 +161,9 @@ pub struct EnergyMeter {
     /// says a sample was seen).
     prev: LinkEnd,
     dissipated: [f64; NL],
+    /// Σ over the intervals of [`hermite_square_420`] of each link's compression rate, on the
+    /// path of a model with only linear links: `E_i = b_i h Σ / 420` at the end.
+    linear_sums: [f64; NL],
     road_work: f64,
     first_stored: Option<(f64, f64)>,
     last: Option<(State, Input)>,
@@ -166,6 +175,9 @@ pub struct EnergyMeter {
     /// Damping of every link when all are linear and two-sided (the linear model): then a
     /// branch-free loop integrates them.
     all_linear: Option<[f64; NL]>,
+    /// `(F_st, c)` of the front and rear tyre when they are linear (else zeros): the road work
+    /// of the branch-free loop.
+    tyre_spring: [(f64, f64); 2],
 }
 
 impl EnergyMeter {
@@ -194,6 +206,7 @@ impl EnergyMeter {
                 a: [0.0; NL],
             },
             dissipated: [0.0; NL],
+            linear_sums: [0.0; NL],
             road_work: 0.0,
             first_stored: None,
             last: None,
@@ -205,6 +218,19 @@ impl EnergyMeter {
                     crate::nonlinear::DamperLaw::Linear { b } => b,
                     _ => 0.0,
                 })
+            }),
+            tyre_spring: [link::FRONT_TYRE, link::REAR_TYRE].map(|t| {
+                let l = &laws[t];
+                match (&l.spring, &l.damper, l.blowoff, l.bump_stop, l.rebound_stop) {
+                    (
+                        SpringLaw::Linear { c },
+                        crate::nonlinear::DamperLaw::Linear { .. },
+                        None,
+                        None,
+                        None,
+                    ) => (l.static_force_n, *c),
+                    _ => (0.0, 0.0),
+                }
             }),
         }
     }
@@ -247,6 +273,81 @@ impl EnergyMeter {
         self.push_rate(x, u, r_right, acc_left, acc_right);
     }
 
+    /// [`Self::push_sample`] with plain arrays (state `x`, road `u` in m, the rate after the
+    /// sample `r_right` in m/s and both accelerations), for the per-sample loop of a sweep;
+    /// `last` marks the run's last sample (whose stored energy closes the balance).
+    #[inline(always)]
+    pub(crate) fn push_sample_arrays(
+        &mut self,
+        last: bool,
+        x: &[f64; NX],
+        u: &[f64; NU],
+        r_right: &[f64; NU],
+        acc_left: &[f64; NQ],
+        acc_right: &[f64; NQ],
+    ) {
+        match self.all_linear {
+            Some(damping) if self.first_stored.is_some() => {
+                if last {
+                    self.last = Some((State::from(*x), Input::from(*u)));
+                }
+                self.push_linear(&damping, x, u, r_right, acc_left, acc_right);
+            }
+            _ => self.push_sample(
+                &State::from(*x),
+                &Input::from(*u),
+                &Input::from(*r_right),
+                &Vec6::from(*acc_left),
+                &Vec6::from(*acc_right),
+            ),
+        }
+    }
+
+    /// The sample of a model whose links are all linear and two-sided: the closed forms of
+    /// [`Self::interval`] on local arrays, so nothing round-trips through memory.
+    #[inline(always)]
+    fn push_linear(
+        &mut self,
+        damping: &[f64; NL],
+        x: &[f64; NX],
+        u: &[f64; NU],
+        r_right: &[f64; NU],
+        acc_left: &[f64; NQ],
+        acc_right: &[f64; NQ],
+    ) {
+        let p = &self.params;
+        let h = self.step_s;
+        let zero = [0.0; NU];
+        let s = compressions(p, &x[..NQ], u);
+        let v = compressions(p, &x[NQ..], r_right);
+        let a_right = compressions(p, acc_right, &zero);
+        if self.seen_one {
+            let r_left = self.prev_rate;
+            // Only the tyres see the road rate in their compression rate.
+            let mut v_left = v;
+            v_left[link::FRONT_TYRE] += r_left[0] - r_right[0];
+            v_left[link::REAR_TYRE] += r_left[1] - r_right[1];
+            let a_left = compressions(p, acc_left, &zero);
+            let prev = &self.prev;
+            for i in 0..NL {
+                self.linear_sums[i] +=
+                    hermite_square_420(prev.v[i], h * prev.a[i], v_left[i], h * a_left[i]);
+            }
+            let h_12 = h / 12.0;
+            for (j, t) in [link::FRONT_TYRE, link::REAR_TYRE].into_iter().enumerate() {
+                let (f0, c) = self.tyre_spring[j];
+                // ∫ s dt of the Hermite interpolant of s; ∫ ṡ dt = Δs exactly.
+                let int_s = h * (0.5 * (prev.s[t] + s[t]) + h_12 * (prev.v[t] - v_left[t]));
+                self.road_work +=
+                    r_left[j] * (f0 * h + c * int_s + damping[t] * (s[t] - prev.s[t]));
+            }
+            self.intervals += 1;
+        }
+        self.seen_one = true;
+        self.prev = LinkEnd { s, v, a: a_right };
+        self.prev_rate = Input::from(*r_right);
+    }
+
     #[inline]
     fn push_rate(
         &mut self,
@@ -256,6 +357,18 @@ impl EnergyMeter {
         acc_left: &Vec6,
         acc_right: &Vec6,
     ) {
+        if let Some(damping) = self.all_linear {
+            let arr = |v: &[f64]| -> [f64; NQ] { std::array::from_fn(|i| v[i]) };
+            self.push_linear(
+                &damping,
+                &std::array::from_fn(|i| x[i]),
+                &[u[0], u[1]],
+                &[r_right[0], r_right[1]],
+                &arr(acc_left.as_slice()),
+                &arr(acc_right.as_slice()),
+            );
+            return;
+        }
         let seen = self.seen_one;
         self.seen_one = true;
         let p = &self.params;
@@ -304,24 +417,11 @@ impl EnergyMeter {
         (kin, pot)
     }
 
-    /// Integrate the interval from `self.prev` to `b` (road rate `r` on it).
+    /// Integrate the interval from `self.prev` to `b` (road rate `r` on it); a model with only
+    /// linear links takes [`Self::push_linear`] instead.
     fn interval(&mut self, b: &LinkEnd, r: &Input) {
         let h = self.step_s;
         let a = &self.prev;
-        if let Some(damping) = &self.all_linear {
-            for (i, (e, bd)) in self.dissipated.iter_mut().zip(damping).enumerate() {
-                *e += bd * h * hermite_square_integral(a.v[i], h * a.a[i], b.v[i], h * b.a[i]);
-            }
-            for (j, t) in [link::FRONT_TYRE, link::REAR_TYRE].into_iter().enumerate() {
-                let (f0, c) = match self.simple[t] {
-                    Some((f0, c, _, _)) => (f0, c),
-                    None => (0.0, 0.0),
-                };
-                let int_s = h * (0.5 * (a.s[t] + b.s[t]) + h * (a.v[t] - b.v[t]) / 12.0);
-                self.road_work += r[j] * (f0 * h + c * int_s + damping[t] * (b.s[t] - a.s[t]));
-            }
-            return;
-        }
         for i in 0..NL {
             let (v0, d0, v1, d1) = (a.v[i], h * a.a[i], b.v[i], h * b.a[i]);
             let tyre = match i {
@@ -375,7 +475,11 @@ impl EnergyMeter {
     /// The figures of the samples seen so far, for a vehicle at `speed_m_s`.
     pub fn finish(&self, speed_m_s: f64) -> Dissipation {
         let duration = self.intervals as f64 * self.step_s;
-        let energy = PerLink::from_array(self.dissipated);
+        let dissipated: [f64; NL] = match self.all_linear {
+            Some(b) => std::array::from_fn(|i| b[i] * self.step_s * self.linear_sums[i] / 420.0),
+            None => self.dissipated,
+        };
+        let energy = PerLink::from_array(dissipated);
         let per_s = |e: f64| if duration > 0.0 { e / duration } else { 0.0 };
         let total = energy.total();
         let (k0, p0) = self.first_stored.unwrap_or((0.0, 0.0));
@@ -390,7 +494,7 @@ impl EnergyMeter {
         let distance_km = speed_m_s * duration / 1000.0;
         Dissipation {
             energy_j: energy,
-            mean_power_w: PerLink::from_array(self.dissipated.map(per_s)),
+            mean_power_w: PerLink::from_array(dissipated.map(per_s)),
             total_mean_power_w: per_s(total),
             energy_per_km_j: if distance_km > 0.0 {
                 total / distance_km

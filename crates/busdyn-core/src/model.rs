@@ -149,6 +149,52 @@ pub struct Model {
     pub static_loads: [f64; 2],
 }
 
+/// q̈ = A_q x + B_q u + B1_q u̇ (the lower halves of A, B0, B1) as column-major arrays, 1/s² and
+/// 1/s: the same products in the same order as [`Model::accelerations`], so the figures are
+/// bit-identical, but without nalgebra's generic loops in the way of the per-sample code of a
+/// sweep (there the 6-row columns vectorise in registers).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct AccelerationMap {
+    state: [[f64; NQ]; NX],
+    input: [[f64; NQ]; NU],
+    rate: [[f64; NQ]; NU],
+}
+
+impl AccelerationMap {
+    /// Σ_j col_j · v_j, summed from the first column on (nalgebra's gemv order).
+    #[inline(always)]
+    fn product<const C: usize>(cols: &[[f64; NQ]; C], v: &[f64; C]) -> [f64; NQ] {
+        let mut y = cols[0].map(|c| c * v[0]);
+        for j in 1..C {
+            for i in 0..NQ {
+                y[i] += cols[j][i] * v[j];
+            }
+        }
+        y
+    }
+
+    /// q̈ at state `x`, road `u` (m) and road rate `u_dot` (m/s), in q order.
+    #[inline(always)]
+    pub(crate) fn accelerations(
+        &self,
+        x: &[f64; NX],
+        u: &[f64; NU],
+        u_dot: &[f64; NU],
+    ) -> [f64; NQ] {
+        let ax = Self::product(&self.state, x);
+        let bu = Self::product(&self.input, u);
+        let br = Self::product(&self.rate, u_dot);
+        std::array::from_fn(|i| (ax[i] + bu[i]) + br[i])
+    }
+
+    /// The change of q̈ when the road rate changes by `dr` at a fixed state
+    /// ([`Model::rate_accelerations`]).
+    #[inline(always)]
+    pub(crate) fn rate_accelerations(&self, dr: &[f64; NU]) -> [f64; NQ] {
+        Self::product(&self.rate, dr)
+    }
+}
+
 impl Model {
     /// Validate the parameters and assemble M, C, K and the state-space matrices.
     pub fn new(params: &BusParams) -> Result<Self> {
@@ -213,6 +259,15 @@ impl Model {
     #[inline]
     pub fn accelerations(&self, x: &State, u: &Input, u_dot: &Input) -> Vec6 {
         self.acc_state * x + self.acc_input * u + self.acc_rate * u_dot
+    }
+
+    /// q̈'s maps as plain arrays for a per-sample loop ([`AccelerationMap`]).
+    pub(crate) fn acceleration_map(&self) -> AccelerationMap {
+        AccelerationMap {
+            state: std::array::from_fn(|j| std::array::from_fn(|i| self.acc_state[(i, j)])),
+            input: std::array::from_fn(|j| std::array::from_fn(|i| self.acc_input[(i, j)])),
+            rate: std::array::from_fn(|j| std::array::from_fn(|i| self.acc_rate[(i, j)])),
+        }
     }
 
     /// The change of q̈ when the road rate changes by `dr` (m/s) at a fixed state: the tyre

@@ -99,6 +99,34 @@ impl Biquad {
     }
 }
 
+/// [`Biquad::run_from`] of each section in turn, sample by sample: the cascade filters `x` in
+/// place from the steady state of the input `before`.
+#[inline(always)]
+fn run_interleaved<const N: usize>(sections: [&Biquad; N], x: &mut [f64], before: f64) {
+    // Steady state of each section: its input is `before` times the DC gains ahead of it.
+    let mut u0 = before;
+    let mut state = [[0.0f64; 2]; N];
+    for (s, st) in sections.iter().zip(&mut state) {
+        let [_, b1, b2] = s.b;
+        let [a1, a2] = s.a;
+        let y0 = s.dc_gain() * u0;
+        let s2 = b2 * u0 - a2 * y0;
+        *st = [b1 * u0 - a1 * y0 + s2, s2];
+        u0 = y0;
+    }
+    let coef: [([f64; 3], [f64; 2]); N] = std::array::from_fn(|i| (sections[i].b, sections[i].a));
+    for v in x.iter_mut() {
+        let mut u = *v;
+        for ((b, a), st) in coef.iter().zip(&mut state) {
+            let y = b[0] * u + st[0];
+            st[0] = b[1] * u - a[0] * y + st[1];
+            st[1] = b[2] * u - a[1] * y;
+            u = y;
+        }
+        *v = u;
+    }
+}
+
 /// A causal digital filter: second-order sections in cascade at a fixed sample rate.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SosFilter {
@@ -170,10 +198,22 @@ impl SosFilter {
     /// is exactly [`apply`](Self::apply).
     pub fn apply_with_history(&self, x: &[f64], before: f64) -> Vec<f64> {
         let mut y = x.to_vec();
-        // The input of each section at steady state: `before` times the DC gains ahead of it.
-        let mut u0 = before;
-        for s in &self.sections {
-            u0 = s.run_from(&mut y, u0);
+        // Each section alone is one long chain of dependent multiply-adds; run sample by sample
+        // through all of them, the chains of neighbouring sections overlap in the CPU. Same
+        // arithmetic per section, so the same numbers as section after section.
+        match self.sections.as_slice() {
+            [a] => run_interleaved([a], &mut y, before),
+            [a, b] => run_interleaved([a, b], &mut y, before),
+            [a, b, c] => run_interleaved([a, b, c], &mut y, before),
+            [a, b, c, d] => run_interleaved([a, b, c, d], &mut y, before),
+            [a, b, c, d, e] => run_interleaved([a, b, c, d, e], &mut y, before),
+            sections => {
+                // The input of each section at steady state: `before` times the DC gains ahead.
+                let mut u0 = before;
+                for s in sections {
+                    u0 = s.run_from(&mut y, u0);
+                }
+            }
         }
         y
     }

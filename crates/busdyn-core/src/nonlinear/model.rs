@@ -43,7 +43,11 @@ pub const NL: usize = 6;
 /// Compression of each link from static equilibrium, m (positive when the link shortens; for a
 /// tyre `ζ − z_axle`).
 #[inline]
-pub fn compressions(p: &BusParams, q: &[f64], u: &Input) -> [f64; NL] {
+pub fn compressions<U: std::ops::Index<usize, Output = f64> + ?Sized>(
+    p: &BusParams,
+    q: &[f64],
+    u: &U,
+) -> [f64; NL] {
     let body = |arm: f64| q[dof::BODY] + arm * q[dof::PITCH];
     [
         q[dof::SEAT] - q[dof::DRIVER],

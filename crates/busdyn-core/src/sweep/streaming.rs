@@ -13,7 +13,7 @@ use crate::assessment::{RunExtras, RunMetrics};
 use crate::energy::EnergyMeter;
 use crate::error::Result;
 use crate::excitation::SampledInput;
-use crate::model::{Model, State, dof};
+use crate::model::{Model, NQ, NX, State, dof};
 use crate::run::RunConfig;
 use crate::solver::{FohDiscretisation, SolverKind};
 
@@ -56,24 +56,34 @@ pub(super) fn linear_case_metrics(
         b.clear(input.len());
         let laws = crate::nonlinear::linear_laws(&model.params);
         let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);
-        let mut prev_rate = None;
+        let map = model.acceleration_map();
+        let p = &model.params;
+        let static_loads = model.static_loads;
+        let n = input.len();
+        let mut prev_rate: Option<[f64; 2]> = None;
         let mut sample = |k: usize, x: &State| {
-            let u = input.samples[k];
-            let r = input.rate(k);
-            let acc = model.accelerations(x, &u, &r);
+            let x: &[f64; NX] = x.as_ref();
+            let u: [f64; 2] = input.samples[k].into();
+            let r: [f64; 2] = input.rate(k).into();
+            let acc = map.accelerations(x, &u, &r);
             // The interval before the sample had the previous rate (tyre damping makes q̈ jump).
             let left = match prev_rate {
-                Some(p) => acc + model.rate_accelerations(&(p - r)),
+                Some(pr) => {
+                    let jump = map.rate_accelerations(&[pr[0] - r[0], pr[1] - r[1]]);
+                    std::array::from_fn(|i| acc[i] + jump[i])
+                }
                 None => acc,
             };
             prev_rate = Some(r);
-            meter.push_sample(x, &u, &r, &left, &acc);
-            let z = model.tyre_loads(x, &u, &r);
+            meter.push_sample_arrays(k + 1 == n, x, &u, &r, &left, &acc);
+            // Model::tyre_loads, term for term.
+            let (zf, zr) = (x[dof::FRONT_AXLE], x[dof::REAR_AXLE]);
+            let (vf, vr) = (x[NQ + dof::FRONT_AXLE], x[NQ + dof::REAR_AXLE]);
             b.driver.push(acc[dof::DRIVER]);
             b.axle[0].push(acc[dof::FRONT_AXLE]);
             b.axle[1].push(acc[dof::REAR_AXLE]);
-            b.load[0].push(z[0]);
-            b.load[1].push(z[1]);
+            b.load[0].push(static_loads[0] + p.c_ft * (u[0] - zf) + p.b_ft * (r[0] - vf));
+            b.load[1].push(static_loads[1] + p.c_rt * (u[1] - zr) + p.b_rt * (r[1] - vr));
         };
         match run.solver.kind.resolve(false) {
             // The exact recurrence, generic in its output, inlines the sample above.
