@@ -5,6 +5,21 @@ use crate::error::{BusdynError, Result};
 use crate::excitation::SampledInput;
 use crate::model::{Model, NU, NX, State};
 
+/// Receives the state at each sample of a run, in order: `sample(k, &x_k)`. Every closure
+/// `FnMut(usize, &x)` is one; a type of its own lets a per-sample loop mark its work
+/// `#[inline(always)]`, which a closure cannot.
+pub trait SampleSink<const N: usize> {
+    /// The state `x` (physical coordinates) at sample `k`.
+    fn sample(&mut self, k: usize, x: &SVector<f64, N>);
+}
+
+impl<const N: usize, F: FnMut(usize, &SVector<f64, N>) + ?Sized> SampleSink<N> for F {
+    #[inline(always)]
+    fn sample(&mut self, k: usize, x: &SVector<f64, N>) {
+        self(k, x)
+    }
+}
+
 /// The exact discretisation of the bus model: [`Foh`] with 12 states and 2 inputs.
 pub type FohDiscretisation = Foh<NX, NU>;
 
@@ -73,13 +88,25 @@ impl<const N: usize, const M: usize> Foh<N, M> {
     }
 
     /// Run the recurrence over inputs `u` (sampled at this step), from the physical state `x0`,
-    /// calling `out(k, &x_k)` with the physical state at each sample. Generic in `out` so a
-    /// sweep's per-sample work inlines into the recurrence.
+    /// calling `out(k, &x_k)` with the physical state at each sample.
+    #[inline]
     pub fn run_samples<F: FnMut(usize, &SVector<f64, N>) + ?Sized>(
         &self,
         u: &[SVector<f64, M>],
         x0: &SVector<f64, N>,
         out: &mut F,
+    ) {
+        self.run_into(u, x0, out);
+    }
+
+    /// [`Self::run_samples`] into any [`SampleSink`]: generic and always inlined, so a sweep's
+    /// per-sample work compiles into the recurrence loop.
+    #[inline(always)]
+    pub fn run_into<S: SampleSink<N> + ?Sized>(
+        &self,
+        u: &[SVector<f64, M>],
+        x0: &SVector<f64, N>,
+        out: &mut S,
     ) {
         // Column-major plain arrays: the fixed-size loops below unroll and vectorise, about
         // 1.5x faster than nalgebra's generic matrix-vector product for this 12 x 12 case.
@@ -91,7 +118,7 @@ impl<const N: usize, const M: usize> Foh<N, M> {
         let b1: [[f64; N]; M] = std::array::from_fn(|j| std::array::from_fn(|i| self.b1[(i, j)]));
         let x_init = x0 - self.b1 * u[0];
         let mut xs: [f64; N] = std::array::from_fn(|i| x_init[i]);
-        out(0, x0);
+        out.sample(0, x0);
         for k in 0..u.len().saturating_sub(1) {
             let mut y = [0.0; N];
             for (col, &xj) in phi.iter().zip(&xs) {
@@ -111,7 +138,7 @@ impl<const N: usize, const M: usize> Foh<N, M> {
             for i in 0..N {
                 x[i] += xs[i];
             }
-            out(k + 1, &SVector::<f64, N>::from(x));
+            out.sample(k + 1, &SVector::<f64, N>::from(x));
         }
     }
 }

@@ -10,7 +10,7 @@ mod rk4;
 use std::str::FromStr;
 
 pub use dopri5::Dopri5;
-pub use exact::{Exact, Foh, FohDiscretisation};
+pub use exact::{Exact, Foh, FohDiscretisation, SampleSink};
 pub use rk4::Rk4;
 
 use crate::error::{BusdynError, Result};

@@ -13,9 +13,10 @@ use crate::assessment::{RunExtras, RunMetrics};
 use crate::energy::EnergyMeter;
 use crate::error::Result;
 use crate::excitation::SampledInput;
-use crate::model::{Model, NQ, NX, State, dof};
+use crate::model::{AccelerationMap, Model, NQ, NX, State, dof};
+use crate::params::BusParams;
 use crate::run::RunConfig;
-use crate::solver::{FohDiscretisation, SolverKind};
+use crate::solver::{FohDiscretisation, SampleSink, SolverKind};
 
 /// The histories a case's metrics read, reused across the cases a thread runs.
 #[derive(Default)]
@@ -42,6 +43,65 @@ thread_local! {
     static BUFFERS: RefCell<Option<Box<Buffers>>> = const { RefCell::new(None) };
 }
 
+/// The per-sample work of a case: q̈ and the tyre loads from the state as it leaves the
+/// integrator, the energy meter's step, and the five histories the metrics read.
+struct Sampler<'a> {
+    map: AccelerationMap,
+    params: &'a BusParams,
+    static_loads: [f64; 2],
+    input: &'a SampledInput,
+    meter: &'a mut EnergyMeter,
+    buffers: &'a mut Buffers,
+    prev_rate: Option<[f64; 2]>,
+}
+
+impl SampleSink<NX> for Sampler<'_> {
+    #[inline(always)]
+    fn sample(&mut self, k: usize, x: &State) {
+        let (map, p, b) = (&self.map, self.params, &mut *self.buffers);
+        let x: &[f64; NX] = x.as_ref();
+        let u: [f64; 2] = self.input.samples[k].into();
+        let r: [f64; 2] = self.input.rate(k).into();
+        let acc = map.accelerations(x, &u, &r);
+        // The interval before the sample had the previous rate (tyre damping makes q̈ jump).
+        let left = match self.prev_rate {
+            Some(pr) => {
+                let jump = map.rate_accelerations(&[pr[0] - r[0], pr[1] - r[1]]);
+                std::array::from_fn(|i| acc[i] + jump[i])
+            }
+            None => acc,
+        };
+        self.prev_rate = Some(r);
+        let last = k + 1 == self.input.len();
+        self.meter.push_sample_arrays(last, x, &u, &r, &left, &acc);
+        // Model::tyre_loads, term for term.
+        let (zf, zr) = (x[dof::FRONT_AXLE], x[dof::REAR_AXLE]);
+        let (vf, vr) = (x[NQ + dof::FRONT_AXLE], x[NQ + dof::REAR_AXLE]);
+        let st = self.static_loads;
+        b.driver.push(acc[dof::DRIVER]);
+        b.axle[0].push(acc[dof::FRONT_AXLE]);
+        b.axle[1].push(acc[dof::REAR_AXLE]);
+        b.load[0].push(st[0] + p.c_ft * (u[0] - zf) + p.b_ft * (r[0] - vf));
+        b.load[1].push(st[1] + p.c_rt * (u[1] - zr) + p.b_rt * (r[1] - vr));
+    }
+}
+
+/// The exact recurrence with the sampler inlined into it.
+#[inline(always)]
+fn run_exact(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
+    let samples = s.input.samples.as_slice();
+    foh.run_into(samples, x0, s);
+}
+
+/// [`run_exact`] compiled for AVX2, which gives the 12-row columns of the recurrence and the
+/// 6-row columns of q̈ twice the vector width. No FMA: every product and sum rounds as in the
+/// baseline build, so the numbers are bit-identical on any x86-64.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn run_exact_avx2(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
+    run_exact(foh, x0, s);
+}
+
 /// [`RunMetrics`] of the linear `model` driven by `input` under `run`, from the initial state
 /// `x0`, without building a [`crate::run::Response`].
 pub(super) fn linear_case_metrics(
@@ -56,43 +116,32 @@ pub(super) fn linear_case_metrics(
         b.clear(input.len());
         let laws = crate::nonlinear::linear_laws(&model.params);
         let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);
-        let map = model.acceleration_map();
-        let p = &model.params;
-        let static_loads = model.static_loads;
-        let n = input.len();
-        let mut prev_rate: Option<[f64; 2]> = None;
-        let mut sample = |k: usize, x: &State| {
-            let x: &[f64; NX] = x.as_ref();
-            let u: [f64; 2] = input.samples[k].into();
-            let r: [f64; 2] = input.rate(k).into();
-            let acc = map.accelerations(x, &u, &r);
-            // The interval before the sample had the previous rate (tyre damping makes q̈ jump).
-            let left = match prev_rate {
-                Some(pr) => {
-                    let jump = map.rate_accelerations(&[pr[0] - r[0], pr[1] - r[1]]);
-                    std::array::from_fn(|i| acc[i] + jump[i])
-                }
-                None => acc,
-            };
-            prev_rate = Some(r);
-            meter.push_sample_arrays(k + 1 == n, x, &u, &r, &left, &acc);
-            // Model::tyre_loads, term for term.
-            let (zf, zr) = (x[dof::FRONT_AXLE], x[dof::REAR_AXLE]);
-            let (vf, vr) = (x[NQ + dof::FRONT_AXLE], x[NQ + dof::REAR_AXLE]);
-            b.driver.push(acc[dof::DRIVER]);
-            b.axle[0].push(acc[dof::FRONT_AXLE]);
-            b.axle[1].push(acc[dof::REAR_AXLE]);
-            b.load[0].push(static_loads[0] + p.c_ft * (u[0] - zf) + p.b_ft * (r[0] - vf));
-            b.load[1].push(static_loads[1] + p.c_rt * (u[1] - zr) + p.b_rt * (r[1] - vr));
+        let mut s = Sampler {
+            map: model.acceleration_map(),
+            params: &model.params,
+            static_loads: model.static_loads,
+            input,
+            meter: &mut meter,
+            buffers: b,
+            prev_rate: None,
         };
         match run.solver.kind.resolve(false) {
-            // The exact recurrence, generic in its output, inlines the sample above.
             SolverKind::Exact | SolverKind::Auto => {
                 run.solver.check_run(input)?;
-                FohDiscretisation::from_model(model, input.step_s)?.run(input, x0, &mut sample)?;
+                let foh = FohDiscretisation::from_model(model, input.step_s)?;
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the CPU has AVX2, checked on the line above.
+                    unsafe { run_exact_avx2(&foh, x0, &mut s) };
+                } else {
+                    run_exact(&foh, x0, &mut s);
+                }
+                #[cfg(not(target_arch = "x86_64"))]
+                run_exact(&foh, x0, &mut s);
             }
             _ => {
-                run.solver.integrate(model, input, x0, &mut sample)?;
+                run.solver
+                    .integrate(model, input, x0, &mut |k, x| s.sample(k, x))?;
             }
         }
         RunMetrics::compute(
@@ -107,4 +156,63 @@ pub(super) fn linear_case_metrics(
             },
         )
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Input;
+
+    /// The histories and the energy figures of one case through `run`.
+    fn through(run: impl FnOnce(&FohDiscretisation, &State, &mut Sampler<'_>)) -> Vec<u64> {
+        let model = Model::new(&BusParams::ik301()).unwrap();
+        // Two wheel tracks of a few sines, the rear one delayed: rates jump at every sample.
+        let input = SampledInput {
+            step_s: 1e-3,
+            samples: (0..3001)
+                .map(|k| {
+                    let t = k as f64 * 1e-3;
+                    let z = |t: f64| 0.01 * (7.0 * t).sin() + 0.002 * (61.0 * t).sin();
+                    Input::new(z(t), z(t - 0.25))
+                })
+                .collect(),
+        };
+        let laws = crate::nonlinear::linear_laws(&model.params);
+        let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);
+        let mut b = Buffers::default();
+        b.clear(input.len());
+        let mut s = Sampler {
+            map: model.acceleration_map(),
+            params: &model.params,
+            static_loads: model.static_loads,
+            input: &input,
+            meter: &mut meter,
+            buffers: &mut b,
+            prev_rate: None,
+        };
+        let foh = FohDiscretisation::from_model(&model, input.step_s).unwrap();
+        run(&foh, &State::zeros(), &mut s);
+        let d = meter.finish(10.0);
+        let mut bits: Vec<u64> = [&b.driver, &b.axle[0], &b.axle[1], &b.load[0], &b.load[1]]
+            .into_iter()
+            .flatten()
+            .map(|v| v.to_bits())
+            .collect();
+        bits.extend(d.energy_j.to_array().map(f64::to_bits));
+        bits.push(d.balance.road_work_j.to_bits());
+        bits
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_avx2_build_of_a_case_gives_the_baseline_bits() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let base = through(run_exact);
+        // SAFETY: AVX2 was detected above.
+        let avx2 = through(|f, x, s| unsafe { run_exact_avx2(f, x, s) });
+        assert_eq!(base.len(), 5 * 3001 + 7);
+        assert!(base == avx2, "AVX2 and baseline kernels differ");
+    }
 }
