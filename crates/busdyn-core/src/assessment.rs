@@ -84,6 +84,11 @@ impl RunMetrics {
             }
             Err(e) => return Err(e),
         };
+        let driver_stats = match comfort {
+            // The comfort figures checked the record already.
+            Some(_) => SignalStats::of_checked(driver_acc),
+            None => SignalStats::of(driver_acc)?,
+        };
         let st = model.static_loads;
         let n = DAMAGE_EXPONENT;
         let front_axle_load = AxleLoadMetrics::compute(tyre_load[0], st[0], n)?;
@@ -109,7 +114,7 @@ impl RunMetrics {
         Ok(Self {
             comfort,
             skipped,
-            driver_acceleration: SignalStats::of(driver_acc)?,
+            driver_acceleration: driver_stats,
             front_axle_acceleration: SignalStats::of(axle_acc[0])?,
             rear_axle_acceleration: SignalStats::of(axle_acc[1])?,
             front_axle_load,

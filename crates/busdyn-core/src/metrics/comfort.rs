@@ -55,12 +55,16 @@ pub fn window_samples(fs_hz: f64, tau_s: f64) -> Result<usize> {
 fn running_ms_linear(aw: &[f64], n: usize, mut emit: impl FnMut(f64)) {
     let inv = 1.0 / n as f64;
     let mut sum = 0.0;
+    // Samples left to the end of the current block: (k + 1) % n == 0 without a division.
+    let mut to_block_end = n;
     for (k, &v) in aw.iter().enumerate() {
         sum += v * v;
         if k >= n {
             sum -= aw[k - n] * aw[k - n];
         }
-        if (k + 1) % n == 0 {
+        to_block_end -= 1;
+        if to_block_end == 0 {
+            to_block_end = n;
             // The window is now exactly one block: re-sum it so add/subtract rounding cannot
             // accumulate (after a large shock the residue would swamp small later values).
             sum = aw[k + 1 - n..=k].iter().map(|x| x * x).sum();
@@ -128,22 +132,31 @@ fn check_mtvv(what: &str, aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<usize> {
 /// the full windows. Errors if the record is shorter than one window, round(τ·fs) samples.
 pub fn mtvv(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<f64> {
     let n = check_mtvv("MTVV", aw, fs_hz, tau_s)?;
+    Ok(mtvv_checked(aw, n))
+}
+
+/// [`mtvv`] of a checked signal with a window of `n` samples.
+fn mtvv_checked(aw: &[f64], n: usize) -> f64 {
     let mut max_ms = 0.0f64;
     running_ms_linear(aw, n, |ms| max_ms = max_ms.max(ms));
-    Ok(max_ms.sqrt())
+    max_ms.sqrt()
 }
 
 /// MTVV from the exponential running r.m.s. ([`running_rms_exponential`]), in the signal's
 /// unit. Errors as [`mtvv`] (the record must span at least τ).
 pub fn mtvv_exponential(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<f64> {
     check_mtvv("exponential MTVV", aw, fs_hz, tau_s)?;
-    let alpha = exp_alpha(fs_hz, tau_s)?;
+    Ok(mtvv_exponential_checked(aw, exp_alpha(fs_hz, tau_s)?))
+}
+
+/// [`mtvv_exponential`] of a checked signal with the recursion's α.
+fn mtvv_exponential_checked(aw: &[f64], alpha: f64) -> f64 {
     let (mut m, mut max_m) = (0.0, 0.0f64);
     for &v in aw {
         m += alpha * (v * v - m);
         max_m = max_m.max(m);
     }
-    Ok(max_m.sqrt())
+    max_m.sqrt()
 }
 
 /// Vibration dose value (ISO 2631-1 Eq. 5), VDV = (∫₀ᵀ a_w⁴ dt)^¼ = (Σ a_k⁴/fs)^¼, in
@@ -152,7 +165,12 @@ pub fn mtvv_exponential(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<f64> {
 pub fn vdv(aw: &[f64], fs_hz: f64) -> Result<f64> {
     validate::sample_rate("VDV", fs_hz)?;
     validate::signal("VDV", aw, 1, "one value at least")?;
-    Ok((reduce::sum_by(aw, |v| (v * v) * (v * v)) / fs_hz).powf(0.25))
+    Ok(vdv_checked(aw, fs_hz))
+}
+
+/// [`vdv`] of a checked signal and sample rate.
+fn vdv_checked(aw: &[f64], fs_hz: f64) -> f64 {
+    (reduce::sum_by(aw, |v| (v * v) * (v * v)) / fs_hz).powf(0.25)
 }
 
 /// Estimated VDV, eVDV = 1.4·a_w·T^¼ (m/s^1.75), from the r.m.s. `aw_rms` (m/s²) over
@@ -280,12 +298,14 @@ impl ComfortMetrics {
         )?;
         let mean = reduce::sum(signal) / signal.len() as f64;
         let weighted = w.design(fs_hz)?.apply_with_history(signal, mean);
+        // Both records are checked once here; the figures below read them unchecked.
+        validate::finite(&format!("{what} (weighted signal)"), &weighted)?;
 
         let n = signal.len();
         let duration_s = n as f64 / fs_hz;
-        let aw = weighted_rms(&weighted)?;
-        let mtvv_lin = mtvv(&weighted, fs_hz, tau_s)?;
-        let vdv_val = vdv(&weighted, fs_hz)?;
+        let aw = stats::rms_checked(&weighted);
+        let mtvv_lin = mtvv_checked(&weighted, n_tau);
+        let vdv_val = vdv_checked(&weighted, fs_hz);
         let t4 = duration_s.powf(0.25);
         let ratio = |x: f64| (aw > 0.0).then(|| x / aw);
         let crest = ratio(peak(&weighted));
@@ -302,12 +322,12 @@ impl ComfortMetrics {
             n_samples: n,
             duration_s,
             tau_s,
-            rms_unweighted: stats::rms(signal)?,
+            rms_unweighted: stats::rms_checked(signal),
             mean_unweighted: mean,
             aw,
-            aw_freq: freq_domain::weighted_rms_freq(signal, fs_hz, w)?,
+            aw_freq: freq_domain::weighted_rms_freq_checked(signal, fs_hz, w)?,
             mtvv: mtvv_lin,
-            mtvv_exp: mtvv_exponential(&weighted, fs_hz, tau_s)?,
+            mtvv_exp: mtvv_exponential_checked(&weighted, exp_alpha(fs_hz, tau_s)?),
             vdv: vdv_val,
             evdv: evdv(aw, duration_s),
             crest_factor: crest,

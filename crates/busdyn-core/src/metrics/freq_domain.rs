@@ -25,8 +25,14 @@ use crate::error::{BusdynError, Result};
 /// is what the causal time-domain filter sees too. Errors for fewer than 2 samples, a non-finite
 /// sample or fs ≤ 0.
 pub fn weighted_rms_freq(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<f64> {
+    check(&format!("{w} frequency-domain a_w"), signal, fs_hz)?;
+    weighted_rms_freq_checked(signal, fs_hz, w)
+}
+
+/// [`weighted_rms_freq`] of a signal its caller has already checked (at least two finite
+/// samples, a valid fs).
+pub(crate) fn weighted_rms_freq_checked(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<f64> {
     let what = format!("{w} frequency-domain a_w");
-    check(&what, signal, fs_hz)?;
     let n = signal.len();
     let m = fast_len(n);
     let mean = super::reduce::sum(signal) / n as f64;

@@ -70,7 +70,7 @@ impl AxleLoadMetrics {
         check_static("static load static_load_n", static_load_n)?;
         check_exponent(n)?;
         validate::signal("axle load metrics", load_n, 1, "one load value at least")?;
-        let s = SignalStats::of(load_n)?;
+        let s = SignalStats::of_checked(load_n);
         let dlc = s.std / static_load_n;
         let power_sum = reduce::sum_by(load_n, |z| clipped_pow(z / static_load_n, n));
         let zero = load_n.iter().filter(|&&z| z <= 0.0).count();

@@ -28,6 +28,11 @@ impl SignalStats {
     /// Statistics of `x`. Errors if `x` is empty or holds a non-finite sample (index reported).
     pub fn of(x: &[f64]) -> Result<Self> {
         validate::signal("signal statistics", x, 1, "one value at least")?;
+        Ok(Self::of_checked(x))
+    }
+
+    /// [`Self::of`] of a signal its caller has already checked (non-empty, finite).
+    pub(crate) fn of_checked(x: &[f64]) -> Self {
         let n = x.len() as f64;
         let [max, min, sum] = reduce::lanes3(
             x,
@@ -50,21 +55,26 @@ impl SignalStats {
         );
         let mean = rough + dev / n;
         let dispersion = ((sq_dev - dev * dev / n) / n).max(0.0);
-        Ok(Self {
+        Self {
             max,
             min,
             mean,
             dispersion,
             std: dispersion.sqrt(),
             rms: (sq / n).sqrt(),
-        })
+        }
     }
 }
 
 /// Root mean square √(Σx²/N) of `x`. Errors if `x` is empty or holds a non-finite sample.
 pub fn rms(x: &[f64]) -> Result<f64> {
     validate::signal("r.m.s.", x, 1, "one value at least")?;
-    Ok((reduce::sum_by(x, |v| v * v) / x.len() as f64).sqrt())
+    Ok(rms_checked(x))
+}
+
+/// [`rms`] of a signal its caller has already checked (non-empty, finite).
+pub(crate) fn rms_checked(x: &[f64]) -> f64 {
+    (reduce::sum_by(x, |v| v * v) / x.len() as f64).sqrt()
 }
 
 /// The `q`-th percentile (0 ≤ q ≤ 100) of `x` with linear interpolation between order

@@ -11,6 +11,7 @@
 
 mod design;
 
+use std::cell::RefCell;
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 use std::fmt;
 use std::str::FromStr;
@@ -314,7 +315,30 @@ impl Weighting {
                 ),
             ));
         }
-        design::design(self, fs_hz)
+        // A sweep designs the same filter for every case: the least-squares fit behind it costs
+        // more than filtering a 7 s record, so each thread keeps its last few designs.
+        type Key = (Weighting, u64);
+        thread_local! {
+            static DESIGNS: RefCell<Vec<(Key, SosFilter)>> = const { RefCell::new(Vec::new()) };
+        }
+        let key = (self, fs_hz.to_bits());
+        if let Some(f) = DESIGNS.with(|c| {
+            c.borrow()
+                .iter()
+                .find(|(k, _)| *k == key)
+                .map(|(_, f)| f.clone())
+        }) {
+            return Ok(f);
+        }
+        let filter = design::design(self, fs_hz)?;
+        DESIGNS.with(|c| {
+            let mut c = c.borrow_mut();
+            if c.len() >= 8 {
+                c.remove(0);
+            }
+            c.push((key, filter.clone()));
+        });
+        Ok(filter)
     }
 }
 
