@@ -187,6 +187,12 @@ impl AccelerationMap {
         std::array::from_fn(|i| (ax[i] + bu[i]) + br[i])
     }
 
+    /// The columns of the state, input and rate maps, in q order.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn columns(&self) -> (&[[f64; NQ]; NX], &[[f64; NQ]; NU], &[[f64; NQ]; NU]) {
+        (&self.state, &self.input, &self.rate)
+    }
+
     /// The change of q̈ when the road rate changes by `dr` at a fixed state
     /// ([`Model::rate_accelerations`]).
     #[inline(always)]
