@@ -3,7 +3,7 @@ use nalgebra::{DMatrix, SMatrix, SVector};
 use super::{Integrator, SolverStats};
 use crate::error::{BusdynError, Result};
 use crate::excitation::SampledInput;
-use crate::model::{Model, NU, NX, State};
+use crate::model::{Input, Model, NU, NX, State};
 
 /// Receives the state at each sample of a run, in order: `sample(k, &x_k)`. Every closure
 /// `FnMut(usize, &x)` is one; a type of its own lets a per-sample loop mark its work
@@ -149,6 +149,84 @@ impl Foh<NX, NU> {
         Self::new(&model.a, &model.b0, &model.b1, step_s)
     }
 
+    /// [`Self::run_into`] compiled for AVX2 and written with its intrinsics: the 12 rows of
+    /// each column in three 4-lane blocks (left to the auto-vectoriser, the rows came out as
+    /// a mix of scalar and vector lanes and the column loop stayed rolled; this runs about
+    /// 1.5x faster). No FMA, and per element the same products and sums in the same order as
+    /// [`Self::run_into`], so the states are bit-identical (tests/it/solvers.rs checks it).
+    ///
+    /// # Safety
+    /// The CPU must have AVX2 (`is_x86_feature_detected!("avx2")`).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn run_into_avx2<S: SampleSink<NX> + ?Sized>(
+        &self,
+        u: &[Input],
+        x0: &State,
+        out: &mut S,
+    ) {
+        use std::arch::x86_64::{__m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd};
+        use std::arch::x86_64::{_mm256_set1_pd, _mm256_setzero_pd, _mm256_storeu_pd};
+        /// A 12-vector as three 4-lane blocks.
+        type V12 = [__m256d; 3];
+        let column = |m: &[f64], j: usize| -> V12 {
+            // SAFETY: column j of a column-major 12-row matrix is m[12 j .. 12 j + 12]; each
+            // load reads 4 of its f64.
+            std::array::from_fn(|b| unsafe { _mm256_loadu_pd(m[NX * j + 4 * b..].as_ptr()) })
+        };
+        let phi: [V12; NX] = std::array::from_fn(|j| column(self.phi.as_slice(), j));
+        let g_now: [V12; NU] = std::array::from_fn(|j| column(self.gamma_now.as_slice(), j));
+        let g_next: [V12; NU] = std::array::from_fn(|j| column(self.gamma_next.as_slice(), j));
+        let b1: [V12; NU] = std::array::from_fn(|j| column(self.b1.as_slice(), j));
+        let x_init = x0 - self.b1 * u[0];
+        let mut xs: [f64; NX] = std::array::from_fn(|i| x_init[i]);
+        out.sample(0, x0);
+        for k in 0..u.len().saturating_sub(1) {
+            let mut y: V12 = [_mm256_setzero_pd(); 3];
+            for (col, &xj) in phi.iter().zip(&xs) {
+                let a = _mm256_set1_pd(xj);
+                for b in 0..3 {
+                    y[b] = _mm256_add_pd(y[b], _mm256_mul_pd(col[b], a));
+                }
+            }
+            let mut x: V12 = [_mm256_setzero_pd(); 3];
+            for m in 0..NU {
+                let (a, bn) = (_mm256_set1_pd(u[k][m]), _mm256_set1_pd(u[k + 1][m]));
+                for b in 0..3 {
+                    let w = _mm256_add_pd(
+                        _mm256_mul_pd(g_now[m][b], a),
+                        _mm256_mul_pd(g_next[m][b], bn),
+                    );
+                    y[b] = _mm256_add_pd(y[b], w);
+                    x[b] = _mm256_add_pd(x[b], _mm256_mul_pd(b1[m][b], bn));
+                }
+            }
+            let mut state = [0.0; NX];
+            for b in 0..3 {
+                x[b] = _mm256_add_pd(x[b], y[b]);
+                // SAFETY: each store writes 4 of the 12 f64 of the arrays (offsets 0, 4, 8).
+                unsafe {
+                    _mm256_storeu_pd(xs.as_mut_ptr().add(4 * b), y[b]);
+                    _mm256_storeu_pd(state.as_mut_ptr().add(4 * b), x[b]);
+                }
+            }
+            out.sample(k + 1, &State::from(state));
+        }
+    }
+
+    /// [`Self::run_into`] on the fastest build this CPU runs (AVX2 where it has it); the
+    /// same states either way.
+    #[inline(always)]
+    pub fn run_best<S: SampleSink<NX> + ?Sized>(&self, u: &[Input], x0: &State, out: &mut S) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked on the line above.
+            unsafe { self.run_into_avx2(u, x0, out) };
+            return;
+        }
+        self.run_into(u, x0, out);
+    }
+
     /// Run over `input` (whose step must equal this discretisation's).
     pub fn run<F: FnMut(usize, &State) + ?Sized>(
         &self,
@@ -164,7 +242,7 @@ impl Foh<NX, NU> {
                 format!("equal to the discretisation step {} s", self.step_s),
             ));
         }
-        self.run_samples(&input.samples, x0, out);
+        self.run_best(&input.samples, x0, out);
         let steps = (input.len() - 1) as u64;
         Ok(SolverStats {
             rhs_evaluations: 0,

@@ -111,130 +111,113 @@ fn run_exact(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
     foh.run_into(samples, x0, s);
 }
 
-/// [`run_exact`] compiled for AVX2, which gives the 12-row columns of the recurrence and the
-/// 6-row columns of q̈ twice the vector width. No FMA: every product and sum rounds as in the
-/// baseline build, so the numbers are bit-identical on any x86-64.
-///
-/// The recurrence is written with AVX intrinsics, three 4-row blocks per 12-row column: left
-/// to the auto-vectoriser, the 12 rows came out as a mix of scalar and vector lanes and the
-/// column loop stayed rolled. Per element it is the same sequence of products and sums as
-/// [`FohDiscretisation::run_samples`], so the numbers are the same.
+/// The sampler with q̈ in AVX registers, for [`FohDiscretisation::run_into_avx2`]: the state,
+/// input and rate maps as 8-row columns (rows 6 and 7 zero), products and sums in the order
+/// of [`AccelerationMap`], so the figures are the baseline's bit for bit.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn run_exact_avx2(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
-    use std::arch::x86_64::{__m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd};
-    use std::arch::x86_64::{_mm256_set1_pd, _mm256_setzero_pd, _mm256_storeu_pd};
+struct AvxSampler<'s, 'a> {
+    s: &'s mut Sampler<'a>,
+    state: [[std::arch::x86_64::__m256d; 2]; NX],
+    input: [[std::arch::x86_64::__m256d; 2]; 2],
+    rate: [[std::arch::x86_64::__m256d; 2]; 2],
+}
 
-    /// A 12-vector as three 4-lane blocks.
-    type V12 = [__m256d; 3];
-    fn load(v: &[f64; NX]) -> V12 {
-        // SAFETY: each load reads 4 of the 12 f64 of `v` (offsets 0, 4, 8).
-        std::array::from_fn(|b| unsafe { _mm256_loadu_pd(v.as_ptr().add(4 * b)) })
-    }
-    let column = |m: &nalgebra::SMatrix<f64, NX, NX>, j: usize| -> [f64; NX] {
-        std::array::from_fn(|i| m[(i, j)])
-    };
-    let phi: [V12; NX] = std::array::from_fn(|j| load(&column(&foh.phi, j)));
-    let col2 = |m: &nalgebra::SMatrix<f64, NX, 2>, j: usize| -> V12 {
-        load(&std::array::from_fn(|i| m[(i, j)]))
-    };
-    let g_now = [col2(&foh.gamma_now, 0), col2(&foh.gamma_now, 1)];
-    let g_next = [col2(&foh.gamma_next, 0), col2(&foh.gamma_next, 1)];
-    let b1 = [col2(&foh.b1, 0), col2(&foh.b1, 1)];
-    // q̈'s columns, padded from 6 to 8 rows.
-    let pad = |c: &[f64; NQ]| -> [__m256d; 2] {
-        let v: [f64; 8] = std::array::from_fn(|i| if i < NQ { c[i] } else { 0.0 });
-        // SAFETY: the loads read 4 of the 8 f64 of `v` (offsets 0, 4).
-        unsafe {
-            [
-                _mm256_loadu_pd(v.as_ptr()),
-                _mm256_loadu_pd(v.as_ptr().add(4)),
-            ]
-        }
-    };
-    let (st, inp, rate) = s.map.columns();
-    let acc_state: [[__m256d; 2]; NX] = std::array::from_fn(|j| pad(&st[j]));
-    let acc_input: [[__m256d; 2]; 2] = std::array::from_fn(|j| pad(&inp[j]));
-    let acc_rate: [[__m256d; 2]; 2] = std::array::from_fn(|j| pad(&rate[j]));
-    let u = s.input.samples.as_slice();
-    let x_init = x0 - foh.b1 * u[0];
-    let mut xs: [f64; NX] = std::array::from_fn(|i| x_init[i]);
-    s.sample(0, x0);
-    for k in 0..u.len().saturating_sub(1) {
-        let mut y: V12 = [_mm256_setzero_pd(); 3];
-        for (col, &xj) in phi.iter().zip(&xs) {
-            let a = _mm256_set1_pd(xj);
-            for b in 0..3 {
-                y[b] = _mm256_add_pd(y[b], _mm256_mul_pd(col[b], a));
-            }
-        }
-        let mut x: V12 = [_mm256_setzero_pd(); 3];
-        for m in 0..2 {
-            let (a, bn) = (_mm256_set1_pd(u[k][m]), _mm256_set1_pd(u[k + 1][m]));
-            for b in 0..3 {
-                let w = _mm256_add_pd(
-                    _mm256_mul_pd(g_now[m][b], a),
-                    _mm256_mul_pd(g_next[m][b], bn),
-                );
-                y[b] = _mm256_add_pd(y[b], w);
-                x[b] = _mm256_add_pd(x[b], _mm256_mul_pd(b1[m][b], bn));
-            }
-        }
-        let mut out = [0.0; NX];
-        for b in 0..3 {
-            x[b] = _mm256_add_pd(x[b], y[b]);
-            // SAFETY: each store writes 4 of the 12 f64 of the arrays (offsets 0, 4, 8).
+#[cfg(target_arch = "x86_64")]
+impl<'s, 'a> AvxSampler<'s, 'a> {
+    /// # Safety
+    /// The CPU must have AVX2: the sampler runs AVX instructions.
+    unsafe fn new(s: &'s mut Sampler<'a>) -> Self {
+        use std::arch::x86_64::{__m256d, _mm256_loadu_pd};
+        let pad = |c: &[f64; NQ]| -> [__m256d; 2] {
+            let v: [f64; 8] = std::array::from_fn(|i| if i < NQ { c[i] } else { 0.0 });
+            // SAFETY: AVX2 is the caller's promise; the loads read 4 of the 8 f64 of `v`.
             unsafe {
-                _mm256_storeu_pd(xs.as_mut_ptr().add(4 * b), y[b]);
-                _mm256_storeu_pd(out.as_mut_ptr().add(4 * b), x[b]);
+                [
+                    _mm256_loadu_pd(v.as_ptr()),
+                    _mm256_loadu_pd(v.as_ptr().add(4)),
+                ]
             }
-        }
-        // q̈ = (A_q x + B_q u) + B1_q r and the jump B1_q (r_prev − r), as AccelerationMap
-        // computes them, on 8-row columns (rows 6 and 7 are zero).
-        let kn = k + 1;
-        let un: [f64; 2] = u[kn].into();
-        let r: [f64; 2] = s.input.rate(kn).into();
-        // A macro, not a closure: a closure is a function of its own, compiled without AVX2
-        // and called with its vectors through memory.
-        macro_rules! product {
-            ($cols:expr, $v:expr) => {{
-                let (cols, v) = ($cols, $v);
-                let a = _mm256_set1_pd(v[0]);
-                let mut p = [_mm256_mul_pd(cols[0][0], a), _mm256_mul_pd(cols[0][1], a)];
-                for j in 1..v.len() {
-                    let a = _mm256_set1_pd(v[j]);
-                    for h in 0..2 {
-                        p[h] = _mm256_add_pd(p[h], _mm256_mul_pd(cols[j][h], a));
-                    }
-                }
-                p
-            }};
-        }
-        let (ax, bu, br) = (
-            product!(&acc_state, &out),
-            product!(&acc_input, &un),
-            product!(&acc_rate, &r),
-        );
-        let acc8: [__m256d; 2] =
-            std::array::from_fn(|h| _mm256_add_pd(_mm256_add_pd(ax[h], bu[h]), br[h]));
-        let left8 = match s.prev_rate {
-            Some(pr) => {
-                let jump = product!(&acc_rate, &[pr[0] - r[0], pr[1] - r[1]]);
-                std::array::from_fn(|h| _mm256_add_pd(acc8[h], jump[h]))
-            }
-            None => acc8,
         };
-        let (mut acc, mut left) = ([0.0; 8], [0.0; 8]);
-        for h in 0..2 {
-            // SAFETY: each store writes 4 of the 8 f64 of the arrays (offsets 0, 4).
-            unsafe {
+        let (st, inp, rate) = s.map.columns();
+        Self {
+            state: std::array::from_fn(|j| pad(&st[j])),
+            input: std::array::from_fn(|j| pad(&inp[j])),
+            rate: std::array::from_fn(|j| pad(&rate[j])),
+            s,
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl SampleSink<NX> for AvxSampler<'_, '_> {
+    #[inline(always)]
+    fn sample(&mut self, k: usize, x: &State) {
+        use std::arch::x86_64::_mm256_storeu_pd;
+        use std::arch::x86_64::{__m256d, _mm256_add_pd, _mm256_mul_pd, _mm256_set1_pd};
+        // SAFETY: an AvxSampler exists only where AVX2 was detected (`new` is unsafe), and
+        // this inlines into `run_into_avx2`, compiled for AVX2.
+        unsafe {
+            let x: &[f64; NX] = x.as_ref();
+            let u: [f64; 2] = self.s.input.samples[k].into();
+            let r: [f64; 2] = self.s.input.rate(k).into();
+            // A macro, not a closure: a closure is a function of its own, which may be compiled
+            // without AVX and get its vectors through memory.
+            macro_rules! product {
+                ($cols:expr, $v:expr) => {{
+                    let (cols, v) = ($cols, $v);
+                    let a = _mm256_set1_pd(v[0]);
+                    let mut p = [_mm256_mul_pd(cols[0][0], a), _mm256_mul_pd(cols[0][1], a)];
+                    for j in 1..v.len() {
+                        let a = _mm256_set1_pd(v[j]);
+                        for h in 0..2 {
+                            p[h] = _mm256_add_pd(p[h], _mm256_mul_pd(cols[j][h], a));
+                        }
+                    }
+                    p
+                }};
+            }
+            let (ax, bu, br) = (
+                product!(&self.state, x),
+                product!(&self.input, &u),
+                product!(&self.rate, &r),
+            );
+            let mut acc8: [__m256d; 2] = ax;
+            let mut left8 = ax;
+            for h in 0..2 {
+                acc8[h] = _mm256_add_pd(_mm256_add_pd(ax[h], bu[h]), br[h]);
+                left8[h] = acc8[h];
+            }
+            if let Some(pr) = self.s.prev_rate {
+                // The interval before the sample had the previous rate.
+                let jump = product!(&self.rate, &[pr[0] - r[0], pr[1] - r[1]]);
+                for h in 0..2 {
+                    left8[h] = _mm256_add_pd(acc8[h], jump[h]);
+                }
+            }
+            let (mut acc, mut left) = ([0.0; 8], [0.0; 8]);
+            for h in 0..2 {
                 _mm256_storeu_pd(acc.as_mut_ptr().add(4 * h), acc8[h]);
                 _mm256_storeu_pd(left.as_mut_ptr().add(4 * h), left8[h]);
             }
+            let acc: [f64; NQ] = std::array::from_fn(|i| acc[i]);
+            let left: [f64; NQ] = std::array::from_fn(|i| left[i]);
+            self.s.record(k, x, &u, &r, &acc, &left);
         }
-        let acc: [f64; NQ] = std::array::from_fn(|i| acc[i]);
-        let left: [f64; NQ] = std::array::from_fn(|i| left[i]);
-        s.record(kn, &out, &un, &r, &acc, &left);
+    }
+}
+
+/// [`run_exact`] with the AVX2 recurrence and sampler (bit-identical figures, see
+/// [`FohDiscretisation::run_into_avx2`]).
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+unsafe fn run_exact_avx2(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
+    let samples = s.input.samples.as_slice();
+    // SAFETY: AVX2 is the caller's promise.
+    unsafe {
+        let mut avx = AvxSampler::new(s);
+        foh.run_into_avx2(samples, x0, &mut avx);
     }
 }
 

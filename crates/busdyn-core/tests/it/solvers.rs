@@ -200,3 +200,27 @@ fn solver_settings_are_checked() {
             .contains("rk4, dopri5, exact")
     );
 }
+
+#[test]
+#[cfg(target_arch = "x86_64")]
+fn the_avx2_recurrence_gives_the_baseline_states_bit_for_bit() {
+    // Reference: the portable recurrence (run_into, baseline SSE2 build). No FMA in the AVX2
+    // build, so every product and sum must round identically.
+    if !std::arch::is_x86_feature_detected!("avx2") {
+        return;
+    }
+    let p = BusParams::ik301();
+    let model = Model::new(&p).unwrap();
+    let input = RunConfig::default()
+        .sample_input(road::default_road(), p.wheelbase())
+        .unwrap();
+    let foh = busdyn_core::solver::FohDiscretisation::from_model(&model, input.step_s).unwrap();
+    let x0 = State::from_fn(|i, _| 1e-3 * (i as f64 - 5.0));
+    let (mut base, mut avx) = (Vec::new(), Vec::new());
+    foh.run_into(&input.samples, &x0, &mut |_, x: &State| base.push(*x));
+    // SAFETY: AVX2 was detected above.
+    unsafe { foh.run_into_avx2(&input.samples, &x0, &mut |_, x: &State| avx.push(*x)) };
+    assert_eq!(base.len(), input.len());
+    let bits = |v: &[State]| -> Vec<u64> { v.iter().flatten().map(|x| x.to_bits()).collect() };
+    assert!(bits(&base) == bits(&avx), "AVX2 and baseline states differ");
+}
