@@ -37,7 +37,15 @@ impl SignalStats {
         let [max, min, sum] = reduce::lanes3(
             x,
             [f64::NEG_INFINITY, f64::INFINITY, 0.0],
-            |a, v| [a[0].max(v), a[1].min(v), a[2] + v],
+            // Plain comparisons: the record is finite, so f64::max's NaN handling (three more
+            // instructions per lane) has nothing to do.
+            |a, v| {
+                [
+                    if v > a[0] { v } else { a[0] },
+                    if v < a[1] { v } else { a[1] },
+                    a[2] + v,
+                ]
+            },
             |a, b| [a[0].max(b[0]), a[1].min(b[1]), a[2] + b[2]],
         );
         // Two passes: the variance from Σ(x − mean)² does not cancel catastrophically when the
