@@ -157,6 +157,8 @@ pub struct EnergyMeter {
     /// blow-off (all links of the linear model): their integrals are closed-form.
     simple: [Option<(f64, f64, f64, bool)>; NL],
     step_s: f64,
+    /// h / 12, s (the Hermite integral of a compression).
+    step_12_s: f64,
     /// The link state just after the previous sample (valid once `intervals` or `first_stored`
     /// says a sample was seen).
     prev: LinkEnd,
@@ -200,6 +202,7 @@ impl EnergyMeter {
                 }
             }),
             step_s,
+            step_12_s: step_s / 12.0,
             prev: LinkEnd {
                 s: [0.0; NL],
                 v: [0.0; NL],
@@ -329,11 +332,12 @@ impl EnergyMeter {
             v_left[link::REAR_TYRE] += r_left[1] - r_right[1];
             let a_left = compressions(p, acc_left, &zero);
             let prev = &self.prev;
+            // On this path `prev.a` holds h·a (scaled once, when it was the right end).
             for i in 0..NL {
                 self.linear_sums[i] +=
-                    hermite_square_420(prev.v[i], h * prev.a[i], v_left[i], h * a_left[i]);
+                    hermite_square_420(prev.v[i], prev.a[i], v_left[i], h * a_left[i]);
             }
-            let h_12 = h / 12.0;
+            let h_12 = self.step_12_s;
             for (j, t) in [link::FRONT_TYRE, link::REAR_TYRE].into_iter().enumerate() {
                 let (f0, c) = self.tyre_spring[j];
                 // ∫ s dt of the Hermite interpolant of s; ∫ ṡ dt = Δs exactly.
@@ -344,7 +348,11 @@ impl EnergyMeter {
             self.intervals += 1;
         }
         self.seen_one = true;
-        self.prev = LinkEnd { s, v, a: a_right };
+        self.prev = LinkEnd {
+            s,
+            v,
+            a: a_right.map(|a| h * a),
+        };
         self.prev_rate = Input::from(*r_right);
     }
 
