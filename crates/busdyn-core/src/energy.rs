@@ -185,22 +185,25 @@ pub struct EnergyMeter {
 impl EnergyMeter {
     /// A meter for a model with these link laws, sampled at `step_s`.
     pub fn new(params: &BusParams, laws: &[LinkLaw; NL], step_s: f64) -> Self {
+        let simple: [Option<(f64, f64, f64, bool)>; NL] = std::array::from_fn(|i| {
+            let l = &laws[i];
+            match (&l.spring, &l.damper, l.blowoff, l.bump_stop, l.rebound_stop) {
+                (
+                    SpringLaw::Linear { c },
+                    crate::nonlinear::DamperLaw::Linear { b },
+                    None,
+                    None,
+                    None,
+                ) => Some((l.static_force_n, *c, *b, l.unilateral)),
+                _ => None,
+            }
+        });
         Self {
             params: *params,
             laws: laws.clone(),
-            simple: std::array::from_fn(|i| {
-                let l = &laws[i];
-                match (&l.spring, &l.damper, l.blowoff, l.bump_stop, l.rebound_stop) {
-                    (
-                        SpringLaw::Linear { c },
-                        crate::nonlinear::DamperLaw::Linear { b },
-                        None,
-                        None,
-                        None,
-                    ) => Some((l.static_force_n, *c, *b, l.unilateral)),
-                    _ => None,
-                }
-            }),
+            simple,
+            tyre_spring: [link::FRONT_TYRE, link::REAR_TYRE]
+                .map(|t| simple[t].map_or((0.0, 0.0), |(f0, c, _, _)| (f0, c))),
             step_s,
             step_12_s: step_s / 12.0,
             prev: LinkEnd {
@@ -221,19 +224,6 @@ impl EnergyMeter {
                     crate::nonlinear::DamperLaw::Linear { b } => b,
                     _ => 0.0,
                 })
-            }),
-            tyre_spring: [link::FRONT_TYRE, link::REAR_TYRE].map(|t| {
-                let l = &laws[t];
-                match (&l.spring, &l.damper, l.blowoff, l.bump_stop, l.rebound_stop) {
-                    (
-                        SpringLaw::Linear { c },
-                        crate::nonlinear::DamperLaw::Linear { .. },
-                        None,
-                        None,
-                        None,
-                    ) => (l.static_force_n, *c),
-                    _ => (0.0, 0.0),
-                }
             }),
         }
     }

@@ -139,20 +139,17 @@ pub struct Model {
     pub b1: Mat12x2,
     /// Inverse mass matrix (diagonal).
     pub mass_inv: Mat6,
-    /// Lower half of A, so that q̈ = acc_state·x + acc_input·u + acc_rate·u̇ in one product.
-    acc_state: SMatrix<f64, NQ, NX>,
-    /// Lower half of B0.
-    acc_input: SMatrix<f64, NQ, NU>,
-    /// Lower half of B1.
-    acc_rate: SMatrix<f64, NQ, NU>,
+    /// The lower halves of A, B0 and B1: q̈ = A_q x + B_q u + B1_q u̇.
+    acc: AccelerationMap,
     /// Static tyre loads [front, rear], N.
     pub static_loads: [f64; 2],
 }
 
 /// q̈ = A_q x + B_q u + B1_q u̇ (the lower halves of A, B0, B1) as column-major arrays, 1/s² and
-/// 1/s: the same products in the same order as [`Model::accelerations`], so the figures are
-/// bit-identical, but without nalgebra's generic loops in the way of the per-sample code of a
-/// sweep (there the 6-row columns vectorise in registers).
+/// 1/s: the one home of q̈'s arithmetic ([`Model::accelerations`] and the sweep's per-sample
+/// code call it), on plain arrays so the 6-row columns vectorise in registers. The products
+/// are summed from the first column on, nalgebra's gemv order, so the figures equal the
+/// former `SMatrix` products bit for bit.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct AccelerationMap {
     state: [[f64; NQ]; NX],
@@ -199,6 +196,36 @@ impl AccelerationMap {
     #[inline(always)]
     pub(crate) fn rate_accelerations(&self, dr: &[f64; NU]) -> [f64; NQ] {
         Self::product(&self.rate, dr)
+    }
+}
+
+/// The tyre-load law `Z = Z_st + c_t (ζ − z_axle) + b_t (ζ̇ − ż_axle)` of both axles: its one
+/// home ([`Model::tyre_loads`] and the sweep's per-sample code call it), a small value a loop
+/// keeps at hand.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TyreLoadMap {
+    /// Static loads Z_st [front, rear], N.
+    static_n: [f64; 2],
+    /// Tyre stiffness c_t, N/m.
+    stiffness_n_m: [f64; 2],
+    /// Tyre damping b_t, N s/m.
+    damping_n_s_m: [f64; 2],
+}
+
+impl TyreLoadMap {
+    /// Tyre loads [front, rear], N, at state `x`, road `u` (m) and road rate `u_dot` (m/s).
+    #[inline(always)]
+    pub(crate) fn loads<X, U>(&self, x: &X, u: &U, u_dot: &U) -> [f64; 2]
+    where
+        X: std::ops::Index<usize, Output = f64> + ?Sized,
+        U: std::ops::Index<usize, Output = f64> + ?Sized,
+    {
+        let (z, c, b) = (&self.static_n, &self.stiffness_n_m, &self.damping_n_s_m);
+        let (f, r) = (dof::FRONT_AXLE, dof::REAR_AXLE);
+        [
+            z[0] + c[0] * (u[0] - x[f]) + b[0] * (u_dot[0] - x[NQ + f]),
+            z[1] + c[1] * (u[1] - x[r]) + b[1] * (u_dot[1] - x[NQ + r]),
+        ]
     }
 }
 
@@ -249,9 +276,11 @@ impl Model {
             b0,
             b1,
             mass_inv,
-            acc_state: a.fixed_rows::<NQ>(NQ).into_owned(),
-            acc_input: b0.fixed_rows::<NQ>(NQ).into_owned(),
-            acc_rate: b1.fixed_rows::<NQ>(NQ).into_owned(),
+            acc: AccelerationMap {
+                state: std::array::from_fn(|j| std::array::from_fn(|i| a[(NQ + i, j)])),
+                input: std::array::from_fn(|j| std::array::from_fn(|i| b0[(NQ + i, j)])),
+                rate: std::array::from_fn(|j| std::array::from_fn(|i| b1[(NQ + i, j)])),
+            },
             static_loads: static_loads(&p),
         })
     }
@@ -265,37 +294,42 @@ impl Model {
     /// Accelerations q̈ = M⁻¹(F_k u + F_c u̇ − K q − C q̇), in q order.
     #[inline]
     pub fn accelerations(&self, x: &State, u: &Input, u_dot: &Input) -> Vec6 {
-        self.acc_state * x + self.acc_input * u + self.acc_rate * u_dot
+        Vec6::from(
+            self.acc
+                .accelerations(x.as_ref(), &(*u).into(), &(*u_dot).into()),
+        )
     }
 
     /// q̈'s maps as plain arrays for a per-sample loop ([`AccelerationMap`]).
-    pub(crate) fn acceleration_map(&self) -> AccelerationMap {
-        AccelerationMap {
-            state: std::array::from_fn(|j| std::array::from_fn(|i| self.acc_state[(i, j)])),
-            input: std::array::from_fn(|j| std::array::from_fn(|i| self.acc_input[(i, j)])),
-            rate: std::array::from_fn(|j| std::array::from_fn(|i| self.acc_rate[(i, j)])),
-        }
+    pub(crate) fn acceleration_map(&self) -> &AccelerationMap {
+        &self.acc
     }
 
     /// The change of q̈ when the road rate changes by `dr` (m/s) at a fixed state: the tyre
     /// damping's share, `M⁻¹ F_c dr`.
     #[inline]
     pub fn rate_accelerations(&self, dr: &Input) -> Vec6 {
-        self.acc_rate * dr
+        Vec6::from(self.acc.rate_accelerations(&(*dr).into()))
     }
 
     /// Total tyre loads [front, rear], N: `Z = Z_st + c_t (ζ − z_axle) + b_t (ζ̇ − ż_axle)`.
-    #[inline]
-    pub fn tyre_loads(&self, x: &State, u: &Input, u_dot: &Input) -> [f64; 2] {
+    #[inline(always)]
+    pub fn tyre_loads<X, U>(&self, x: &X, u: &U, u_dot: &U) -> [f64; 2]
+    where
+        X: std::ops::Index<usize, Output = f64> + ?Sized,
+        U: std::ops::Index<usize, Output = f64> + ?Sized,
+    {
+        self.tyre_load_map().loads(x, u, u_dot)
+    }
+
+    /// The tyre-load law's constants, by value, for a per-sample loop ([`TyreLoadMap`]).
+    pub(crate) fn tyre_load_map(&self) -> TyreLoadMap {
         let p = &self.params;
-        let zf = x[dof::FRONT_AXLE];
-        let zr = x[dof::REAR_AXLE];
-        let vf = x[NQ + dof::FRONT_AXLE];
-        let vr = x[NQ + dof::REAR_AXLE];
-        [
-            self.static_loads[0] + p.c_ft * (u[0] - zf) + p.b_ft * (u_dot[0] - vf),
-            self.static_loads[1] + p.c_rt * (u[1] - zr) + p.b_rt * (u_dot[1] - vr),
-        ]
+        TyreLoadMap {
+            static_n: self.static_loads,
+            stiffness_n_m: [p.c_ft, p.c_rt],
+            damping_n_s_m: [p.b_ft, p.b_rt],
+        }
     }
 
     /// Driver vertical acceleration z̈_d, m/s² (depends on the state only).

@@ -411,7 +411,6 @@ impl Response {
         let axle = [dof::FRONT_AXLE, dof::REAR_AXLE];
         let arm = [p.a, -p.b];
         let (cs, bs) = ([p.c_fa, p.c_ra], [p.b_fa, p.b_ra]);
-        let (ct, bt, st) = ([p.c_ft, p.c_rt], [p.b_ft, p.b_rt], model.static_loads);
         let defl = move |x: &State, i: usize| x[dof::BODY] + arm[i] * x[dof::PITCH] - x[axle[i]];
         let rate = move |x: &State, i: usize| {
             x[NQ + dof::BODY] + arm[i] * x[NQ + dof::PITCH] - x[NQ + axle[i]]
@@ -424,11 +423,7 @@ impl Response {
             displacement: transpose(states, 0),
             velocity: transpose(states, NQ),
             acceleration: transpose(&acc, 0),
-            tyre_load_n: std::array::from_fn(|i| {
-                c(&|x, u, r, _| {
-                    st[i] + ct[i] * (u[i] - x[axle[i]]) + bt[i] * (r[i] - x[NQ + axle[i]])
-                })
-            }),
+            tyre_load_n: std::array::from_fn(|i| c(&|x, u, r, _| model.tyre_loads(x, u, r)[i])),
             tyre_deflection_m: std::array::from_fn(|i| c(&|x, u, _, _| u[i] - x[axle[i]])),
             suspension_deflection_m: std::array::from_fn(|i| c(&|x, _, _, _| defl(x, i))),
             suspension_force_n: std::array::from_fn(|i| {

@@ -116,6 +116,9 @@ impl<const N: usize, const M: usize> Foh<N, M> {
         let g_next: [[f64; N]; M] =
             std::array::from_fn(|j| std::array::from_fn(|i| self.gamma_next[(i, j)]));
         let b1: [[f64; N]; M] = std::array::from_fn(|j| std::array::from_fn(|i| self.b1[(i, j)]));
+        if u.is_empty() {
+            return; // no sample, nothing to report
+        }
         let x_init = x0 - self.b1 * u[0];
         let mut xs: [f64; N] = std::array::from_fn(|i| x_init[i]);
         out.sample(0, x0);
@@ -178,6 +181,9 @@ impl Foh<NX, NU> {
         let g_now: [V12; NU] = std::array::from_fn(|j| column(self.gamma_now.as_slice(), j));
         let g_next: [V12; NU] = std::array::from_fn(|j| column(self.gamma_next.as_slice(), j));
         let b1: [V12; NU] = std::array::from_fn(|j| column(self.b1.as_slice(), j));
+        if u.is_empty() {
+            return; // no sample, nothing to report
+        }
         let x_init = x0 - self.b1 * u[0];
         let mut xs: [f64; NX] = std::array::from_fn(|i| x_init[i]);
         out.sample(0, x0);
@@ -243,7 +249,7 @@ impl Foh<NX, NU> {
             ));
         }
         self.run_best(&input.samples, x0, out);
-        let steps = (input.len() - 1) as u64;
+        let steps = input.len().saturating_sub(1) as u64;
         Ok(SolverStats {
             rhs_evaluations: 0,
             accepted_steps: steps,

@@ -13,8 +13,7 @@ use crate::assessment::{RunExtras, RunMetrics};
 use crate::energy::EnergyMeter;
 use crate::error::Result;
 use crate::excitation::SampledInput;
-use crate::model::{AccelerationMap, Model, NQ, NX, State, dof};
-use crate::params::BusParams;
+use crate::model::{AccelerationMap, Model, NQ, NX, State, TyreLoadMap, dof};
 use crate::run::RunConfig;
 use crate::solver::{FohDiscretisation, SampleSink, SolverKind};
 
@@ -47,8 +46,7 @@ thread_local! {
 /// integrator, the energy meter's step, and the five histories the metrics read.
 struct Sampler<'a> {
     map: AccelerationMap,
-    params: &'a BusParams,
-    static_loads: [f64; 2],
+    tyres: TyreLoadMap,
     input: &'a SampledInput,
     meter: &'a mut EnergyMeter,
     buffers: &'a mut Buffers,
@@ -88,19 +86,16 @@ impl Sampler<'_> {
         acc: &[f64; NQ],
         left: &[f64; NQ],
     ) {
-        let (p, b) = (self.params, &mut *self.buffers);
         self.prev_rate = Some(*r);
         let last = k + 1 == self.input.len();
         self.meter.push_sample_arrays(last, x, u, r, left, acc);
-        // Model::tyre_loads, term for term.
-        let (zf, zr) = (x[dof::FRONT_AXLE], x[dof::REAR_AXLE]);
-        let (vf, vr) = (x[NQ + dof::FRONT_AXLE], x[NQ + dof::REAR_AXLE]);
-        let st = self.static_loads;
+        let load = self.tyres.loads(x, u, r);
+        let b = &mut *self.buffers;
         b.driver.push(acc[dof::DRIVER]);
         b.axle[0].push(acc[dof::FRONT_AXLE]);
         b.axle[1].push(acc[dof::REAR_AXLE]);
-        b.load[0].push(st[0] + p.c_ft * (u[0] - zf) + p.b_ft * (r[0] - vf));
-        b.load[1].push(st[1] + p.c_rt * (u[1] - zr) + p.b_rt * (r[1] - vr));
+        b.load[0].push(load[0]);
+        b.load[1].push(load[1]);
     }
 }
 
@@ -221,6 +216,17 @@ unsafe fn run_exact_avx2(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_
     }
 }
 
+/// The fastest of [`run_exact`] and [`run_exact_avx2`] this CPU runs (the same figures).
+fn run_exact_best(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked on the line above.
+        unsafe { run_exact_avx2(foh, x0, s) };
+        return;
+    }
+    run_exact(foh, x0, s);
+}
+
 /// [`RunMetrics`] of the linear `model` driven by `input` under `run`, from the initial state
 /// `x0`, without building a [`crate::run::Response`].
 pub(super) fn linear_case_metrics(
@@ -236,9 +242,8 @@ pub(super) fn linear_case_metrics(
         let laws = crate::nonlinear::linear_laws(&model.params);
         let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);
         let mut s = Sampler {
-            map: model.acceleration_map(),
-            params: &model.params,
-            static_loads: model.static_loads,
+            map: *model.acceleration_map(),
+            tyres: model.tyre_load_map(),
             input,
             meter: &mut meter,
             buffers: b,
@@ -248,15 +253,7 @@ pub(super) fn linear_case_metrics(
             SolverKind::Exact | SolverKind::Auto => {
                 run.solver.check_run(input)?;
                 let foh = FohDiscretisation::from_model(model, input.step_s)?;
-                #[cfg(target_arch = "x86_64")]
-                if std::arch::is_x86_feature_detected!("avx2") {
-                    // SAFETY: the CPU has AVX2, checked on the line above.
-                    unsafe { run_exact_avx2(&foh, x0, &mut s) };
-                } else {
-                    run_exact(&foh, x0, &mut s);
-                }
-                #[cfg(not(target_arch = "x86_64"))]
-                run_exact(&foh, x0, &mut s);
+                run_exact_best(&foh, x0, &mut s);
             }
             _ => {
                 run.solver
@@ -281,6 +278,7 @@ pub(super) fn linear_case_metrics(
 mod tests {
     use super::*;
     use crate::model::Input;
+    use crate::params::BusParams;
 
     /// The histories and the energy figures of one case through `run`.
     fn through(run: impl FnOnce(&FohDiscretisation, &State, &mut Sampler<'_>)) -> Vec<u64> {
@@ -301,9 +299,8 @@ mod tests {
         let mut b = Buffers::default();
         b.clear(input.len());
         let mut s = Sampler {
-            map: model.acceleration_map(),
-            params: &model.params,
-            static_loads: model.static_loads,
+            map: *model.acceleration_map(),
+            tyres: model.tyre_load_map(),
             input: &input,
             meter: &mut meter,
             buffers: &mut b,

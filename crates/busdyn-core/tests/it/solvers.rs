@@ -224,3 +224,21 @@ fn the_avx2_recurrence_gives_the_baseline_states_bit_for_bit() {
     let bits = |v: &[State]| -> Vec<u64> { v.iter().flatten().map(|x| x.to_bits()).collect() };
     assert!(bits(&base) == bits(&avx), "AVX2 and baseline states differ");
 }
+
+#[test]
+fn an_empty_input_reports_no_sample_and_does_not_panic() {
+    // Bad input: a recurrence over zero samples has nothing to report, on either build.
+    let model = Model::new(&BusParams::ik301()).unwrap();
+    let foh = busdyn_core::solver::FohDiscretisation::from_model(&model, 1e-3).unwrap();
+    let mut calls = 0;
+    foh.run_samples(&[], &State::zeros(), &mut |_, _| calls += 1);
+    foh.run_best(&[], &State::zeros(), &mut |_, _: &State| calls += 1);
+    let empty = busdyn_core::excitation::SampledInput {
+        step_s: 1e-3,
+        samples: Vec::new(),
+    };
+    let stats = foh
+        .run(&empty, &State::zeros(), &mut |_, _| calls += 1)
+        .unwrap();
+    assert_eq!((calls, stats.accepted_steps), (0, 0));
+}
