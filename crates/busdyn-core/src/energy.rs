@@ -11,6 +11,9 @@
 
 use serde::Serialize;
 
+use std::mem::MaybeUninit;
+
+use crate::block::{BLOCK, SampleBlock};
 use crate::excitation::SampledInput;
 use crate::model::{Input, NQ, NU, NX, State, Vec6};
 use crate::nonlinear::{LinkLaw, NL, SpringLaw, compressions, link};
@@ -146,6 +149,56 @@ fn hermite_square_420(y0: f64, d0: f64, y1: f64, d1: f64) -> f64 {
 #[inline]
 fn hermite_square_integral(y0: f64, d0: f64, y1: f64, d1: f64) -> f64 {
     hermite_square_420(y0, d0, y1, d1) / 420.0
+}
+
+/// The meter's per-link columns of one block ([`EnergyMeter::push_block`]): the link ends
+/// (slot t + 1 is lane t) and each interval's increments. Left uninitialised, since zeroing
+/// them for every block costs more than the block's arithmetic; only written slots are read.
+struct LinkColumns {
+    s: [[MaybeUninit<f64>; BLOCK + 1]; NL],
+    v: [[MaybeUninit<f64>; BLOCK + 1]; NL],
+    ha: [[MaybeUninit<f64>; BLOCK + 1]; NL],
+    /// [`hermite_square_420`] of each link's rate over the interval before lane t.
+    square: [[MaybeUninit<f64>; BLOCK]; NL],
+    /// The road's work on the front and rear tyres over the interval before lane t, J.
+    work: [[MaybeUninit<f64>; BLOCK]; 2],
+}
+
+impl LinkColumns {
+    #[inline(always)]
+    fn new() -> Self {
+        let u = MaybeUninit::uninit();
+        Self {
+            s: [[u; BLOCK + 1]; NL],
+            v: [[u; BLOCK + 1]; NL],
+            ha: [[u; BLOCK + 1]; NL],
+            square: [[u; BLOCK]; NL],
+            work: [[u; BLOCK]; 2],
+        }
+    }
+
+    #[inline(always)]
+    fn set_end(&mut self, slot: usize, e: &LinkEnd) {
+        for i in 0..NL {
+            self.s[i][slot].write(e.s[i]);
+            self.v[i][slot].write(e.v[i]);
+            self.ha[i][slot].write(e.a[i]);
+        }
+    }
+
+    /// # Safety
+    /// `slot` must have been written by [`Self::set_end`].
+    #[inline(always)]
+    unsafe fn end(&self, slot: usize) -> LinkEnd {
+        // SAFETY: the caller's promise.
+        unsafe {
+            LinkEnd {
+                s: std::array::from_fn(|i| self.s[i][slot].assume_init()),
+                v: std::array::from_fn(|i| self.v[i][slot].assume_init()),
+                a: std::array::from_fn(|i| self.ha[i][slot].assume_init()),
+            }
+        }
+    }
 }
 
 /// Streams the samples of a run and accumulates dissipation, road work and stored energy.
@@ -308,42 +361,147 @@ impl EnergyMeter {
         acc_left: &[f64; NQ],
         acc_right: &[f64; NQ],
     ) {
-        let p = &self.params;
-        let h = self.step_s;
-        let zero = [0.0; NU];
-        let s = compressions(p, &x[..NQ], u);
-        let v = compressions(p, &x[NQ..], r_right);
-        let a_right = compressions(p, acc_right, &zero);
+        let end = self.linear_end(x, u, r_right, acc_right);
         if self.seen_one {
-            let r_left = self.prev_rate;
-            // Only the tyres see the road rate in their compression rate.
-            let mut v_left = v;
-            v_left[link::FRONT_TYRE] += r_left[0] - r_right[0];
-            v_left[link::REAR_TYRE] += r_left[1] - r_right[1];
-            let a_left = compressions(p, acc_left, &zero);
-            let prev = &self.prev;
-            // On this path `prev.a` holds h·a (scaled once, when it was the right end).
-            for i in 0..NL {
-                self.linear_sums[i] +=
-                    hermite_square_420(prev.v[i], prev.a[i], v_left[i], h * a_left[i]);
+            let r_left = [self.prev_rate[0], self.prev_rate[1]];
+            let (sq, work) =
+                self.linear_interval(damping, &self.prev, &r_left, &end, r_right, acc_left);
+            for (sum, sq) in self.linear_sums.iter_mut().zip(sq) {
+                *sum += sq;
             }
-            let h_12 = self.step_12_s;
-            for (j, t) in [link::FRONT_TYRE, link::REAR_TYRE].into_iter().enumerate() {
-                let (f0, c) = self.tyre_spring[j];
-                // ∫ s dt of the Hermite interpolant of s; ∫ ṡ dt = Δs exactly.
-                let int_s = h * (0.5 * (prev.s[t] + s[t]) + h_12 * (prev.v[t] - v_left[t]));
-                self.road_work +=
-                    r_left[j] * (f0 * h + c * int_s + damping[t] * (s[t] - prev.s[t]));
-            }
+            self.road_work += work[0];
+            self.road_work += work[1];
             self.intervals += 1;
         }
         self.seen_one = true;
-        self.prev = LinkEnd {
-            s,
-            v,
-            a: a_right.map(|a| h * a),
-        };
+        self.prev = end;
         self.prev_rate = Input::from(*r_right);
+    }
+
+    /// The link ends of a sample on the all-linear path: compressions s, their rates ṡ with the
+    /// road rate after the sample, and h·s̈ with the accelerations after it.
+    #[inline(always)]
+    fn linear_end(
+        &self,
+        x: &[f64; NX],
+        u: &[f64; NU],
+        r_right: &[f64; NU],
+        acc_right: &[f64; NQ],
+    ) -> LinkEnd {
+        let p = &self.params;
+        let h = self.step_s;
+        LinkEnd {
+            s: compressions(p, &x[..NQ], u),
+            v: compressions(p, &x[NQ..], r_right),
+            // Within an interval the road is a straight line: ζ̈ = 0.
+            a: compressions(p, acc_right, &[0.0; NU]).map(|a| h * a),
+        }
+    }
+
+    /// The increments of the interval from the link ends `prev` to a sample with ends `end`
+    /// (road rate `r_left` on the interval, `r_right` after the sample, accelerations
+    /// `acc_left` at the sample's left limit), all links linear: each link's
+    /// [`hermite_square_420`] of its compression rate, and the road's work on the two tyres, J.
+    #[inline(always)]
+    fn linear_interval(
+        &self,
+        damping: &[f64; NL],
+        prev: &LinkEnd,
+        r_left: &[f64; NU],
+        end: &LinkEnd,
+        r_right: &[f64; NU],
+        acc_left: &[f64; NQ],
+    ) -> ([f64; NL], [f64; 2]) {
+        let (p, h) = (&self.params, self.step_s);
+        let s = &end.s;
+        // Only the tyres see the road rate in their compression rate.
+        let mut v_left = end.v;
+        v_left[link::FRONT_TYRE] += r_left[0] - r_right[0];
+        v_left[link::REAR_TYRE] += r_left[1] - r_right[1];
+        let a_left = compressions(p, acc_left, &[0.0; NU]);
+        // `prev.a` holds h·a (scaled once, when it was the right end).
+        let sq = std::array::from_fn(|i| {
+            hermite_square_420(prev.v[i], prev.a[i], v_left[i], h * a_left[i])
+        });
+        let h_12 = self.step_12_s;
+        let work = std::array::from_fn(|j| {
+            let t = [link::FRONT_TYRE, link::REAR_TYRE][j];
+            let (f0, c) = self.tyre_spring[j];
+            // ∫ s dt of the Hermite interpolant of s; ∫ ṡ dt = Δs exactly.
+            let int_s = h * (0.5 * (prev.s[t] + s[t]) + h_12 * (prev.v[t] - v_left[t]));
+            r_left[j] * (f0 * h + c * int_s + damping[t] * (s[t] - prev.s[t]))
+        });
+        (sq, work)
+    }
+
+    /// [`Self::push_sample_arrays`] of every sample of a block in order (`last`: the block
+    /// ends the run). On the all-linear path each stage runs over the block's lanes — the link
+    /// ends, then the intervals' increments, then the sums in sample order — so the compiler
+    /// vectorises the first two across samples and the figures are the per-sample ones bit for
+    /// bit.
+    #[inline(always)]
+    pub(crate) fn push_block(&mut self, b: &SampleBlock, last: bool) {
+        let n = b.n.min(BLOCK);
+        let lane = |t: usize| {
+            let (x, u, r) = b.point(t);
+            let acc = |c| SampleBlock::lane(c, t);
+            (x, u, r, acc(&b.acc_left), acc(&b.acc_right))
+        };
+        let push_one = |me: &mut Self, t: usize| {
+            let (x, u, r, left, right) = lane(t);
+            me.push_sample_arrays(last && t + 1 == n, &x, &u, &r, &left, &right);
+        };
+        let Some(damping) = self.all_linear else {
+            (0..n).for_each(|t| push_one(self, t));
+            return;
+        };
+        let mut start = 0;
+        if n > 0 && (!self.seen_one || self.first_stored.is_none()) {
+            // A run's first sample: its stored energy and first link ends.
+            push_one(self, 0);
+            start = 1;
+        }
+        if start >= n {
+            return;
+        }
+        // Link ends in columns: slot `start` holds the previous sample's, slot t + 1 lane t's.
+        let m = &mut LinkColumns::new();
+        m.set_end(start, &self.prev);
+        for t in start..n {
+            let (x, u, r, _, right) = lane(t);
+            m.set_end(t + 1, &self.linear_end(&x, &u, &r, &right));
+        }
+        for t in start..n {
+            let (_, _, r, left, _) = lane(t);
+            let r_left = SampleBlock::lane(&b.rate_before, t);
+            // SAFETY: slots start..=n were written above, and start <= t < n.
+            let (prev, end) = unsafe { (m.end(t), m.end(t + 1)) };
+            let (q, w) = self.linear_interval(&damping, &prev, &r_left, &end, &r, &left);
+            for (col, q) in m.square.iter_mut().zip(q) {
+                col[t].write(q);
+            }
+            m.work[0][t].write(w[0]);
+            m.work[1][t].write(w[1]);
+        }
+        // The sums in sample order, as the per-sample path adds them.
+        for t in start..n {
+            // SAFETY: lanes start..n were written by the loop above.
+            unsafe {
+                for i in 0..NL {
+                    self.linear_sums[i] += m.square[i][t].assume_init();
+                }
+                self.road_work += m.work[0][t].assume_init();
+                self.road_work += m.work[1][t].assume_init();
+            }
+        }
+        self.intervals += n - start;
+        // SAFETY: slot n was written (n > start).
+        self.prev = unsafe { m.end(n) };
+        self.prev_rate = Input::new(b.rate[0][n - 1], b.rate[1][n - 1]);
+        if last {
+            let (x, u, ..) = lane(n - 1);
+            self.last = Some((State::from(x), Input::from(u)));
+        }
     }
 
     #[inline]

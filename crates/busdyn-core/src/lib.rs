@@ -10,6 +10,7 @@
 
 pub mod assess;
 pub mod assessment;
+pub(crate) mod block;
 pub mod defaults;
 pub mod energy;
 pub mod error;

@@ -184,13 +184,6 @@ impl AccelerationMap {
         std::array::from_fn(|i| (ax[i] + bu[i]) + br[i])
     }
 
-    /// The columns of the state, input and rate maps, in q order (for the AVX2 sweep kernel).
-    #[allow(clippy::type_complexity)]
-    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
-    pub(crate) fn columns(&self) -> (&[[f64; NQ]; NX], &[[f64; NQ]; NU], &[[f64; NQ]; NU]) {
-        (&self.state, &self.input, &self.rate)
-    }
-
     /// The change of q̈ when the road rate changes by `dr` at a fixed state
     /// ([`Model::rate_accelerations`]).
     #[inline(always)]

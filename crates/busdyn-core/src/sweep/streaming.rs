@@ -1,28 +1,33 @@
-//! The metrics of one linear sweep case, streamed out of the recurrence: each sample's
-//! accelerations, tyre loads and energy-meter step are computed once, as the state leaves the
-//! integrator, and only the three histories the metrics read in full (driver acceleration for
-//! the ISO 2631-1 filter and spectrum, the tyre loads for the percentile and the two-pass
-//! spread) plus the axle accelerations are kept, in per-thread buffers reused from case to
-//! case (they stay in cache and are never reallocated). The arithmetic is the same as
-//! [`crate::run::simulate`] followed by [`RunMetrics::of_response`], so the numbers are
-//! identical (tests/it/sweep_scale.rs checks them bit for bit).
+//! The metrics of one linear sweep case, streamed out of the recurrence: the states leave the
+//! integrator into a block of [`BLOCK`] samples in columns; each full block gets its road
+//! rates, accelerations, tyre loads and energy-meter step in loops that run across the samples
+//! (vectorised, see [`crate::block`]), and only the three histories the metrics read in full
+//! (driver acceleration for the ISO 2631-1 filter and spectrum, the tyre loads for the
+//! percentile and the two-pass spread) plus the axle accelerations are kept, in per-thread
+//! buffers reused from case to case (they stay in cache and are never reallocated). Each
+//! sample gets the arithmetic of [`crate::run::simulate`] followed by
+//! [`RunMetrics::of_response`], so the numbers are identical (tests/it/sweep_scale.rs checks
+//! them bit for bit).
 
 use std::cell::RefCell;
 
 use crate::assessment::{RunExtras, RunMetrics};
+use crate::block::{BLOCK, SampleBlock};
 use crate::energy::EnergyMeter;
 use crate::error::Result;
 use crate::excitation::SampledInput;
-use crate::model::{AccelerationMap, Model, NQ, NX, State, TyreLoadMap, dof};
+use crate::model::{AccelerationMap, Model, NX, State, TyreLoadMap, dof};
 use crate::run::RunConfig;
 use crate::solver::{FohDiscretisation, SampleSink, SolverKind};
 
-/// The histories a case's metrics read, reused across the cases a thread runs.
+/// The histories a case's metrics read and the block in flight, reused across the cases a
+/// thread runs.
 #[derive(Default)]
 struct Buffers {
     driver: Vec<f64>,
     axle: [Vec<f64>; 2],
     load: [Vec<f64>; 2],
+    block: SampleBlock,
 }
 
 impl Buffers {
@@ -33,6 +38,8 @@ impl Buffers {
             v.clear();
             v.reserve(n);
         }
+        self.block.n = 0;
+        self.block.k0 = 0;
     }
 }
 
@@ -42,189 +49,91 @@ thread_local! {
     static BUFFERS: RefCell<Option<Box<Buffers>>> = const { RefCell::new(None) };
 }
 
-/// The per-sample work of a case: q̈ and the tyre loads from the state as it leaves the
-/// integrator, the energy meter's step, and the five histories the metrics read.
-struct Sampler<'a> {
+/// The per-sample work of a case, a block at a time: the states as they leave the
+/// integrator, then for each full block q̈ at both limits, the tyre loads, the energy meter's
+/// step and the five histories the metrics read.
+struct Stage<'a> {
     map: AccelerationMap,
     tyres: TyreLoadMap,
     input: &'a SampledInput,
     meter: &'a mut EnergyMeter,
     buffers: &'a mut Buffers,
-    prev_rate: Option<[f64; 2]>,
+    /// The road rate after the last sample of the previous block, m/s.
+    rate_before: [f64; 2],
+    /// The CPU has AVX2: blocks are processed by a build of [`Self::process`] for it.
+    avx2: bool,
 }
 
-impl SampleSink<NX> for Sampler<'_> {
+impl SampleSink<NX> for Stage<'_> {
     #[inline(always)]
     fn sample(&mut self, k: usize, x: &State) {
-        let map = &self.map;
-        let x: &[f64; NX] = x.as_ref();
-        let u: [f64; 2] = self.input.samples[k].into();
-        let r: [f64; 2] = self.input.rate(k).into();
-        let acc = map.accelerations(x, &u, &r);
-        // The interval before the sample had the previous rate (tyre damping makes q̈ jump).
-        let left = match self.prev_rate {
-            Some(pr) => {
-                let jump = map.rate_accelerations(&[pr[0] - r[0], pr[1] - r[1]]);
-                std::array::from_fn(|i| acc[i] + jump[i])
-            }
-            None => acc,
-        };
-        self.record(k, x, &u, &r, &acc, &left);
-    }
-}
-
-impl Sampler<'_> {
-    /// Everything after q̈: the meter's step, the tyre loads and the histories of sample `k`
-    /// (road `u`, rate after the sample `r`, accelerations with the rate after and before).
-    #[inline(always)]
-    fn record(
-        &mut self,
-        k: usize,
-        x: &[f64; NX],
-        u: &[f64; 2],
-        r: &[f64; 2],
-        acc: &[f64; NQ],
-        left: &[f64; NQ],
-    ) {
-        self.prev_rate = Some(*r);
-        let last = k + 1 == self.input.len();
-        self.meter.push_sample_arrays(last, x, u, r, left, acc);
-        let load = self.tyres.loads(x, u, r);
-        let b = &mut *self.buffers;
-        b.driver.push(acc[dof::DRIVER]);
-        b.axle[0].push(acc[dof::FRONT_AXLE]);
-        b.axle[1].push(acc[dof::REAR_AXLE]);
-        b.load[0].push(load[0]);
-        b.load[1].push(load[1]);
-    }
-}
-
-/// The exact recurrence with the sampler inlined into it.
-#[inline(always)]
-fn run_exact(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
-    let samples = s.input.samples.as_slice();
-    foh.run_into(samples, x0, s);
-}
-
-/// The sampler with q̈ in AVX registers, for [`FohDiscretisation::run_into_avx2`]: the state,
-/// input and rate maps as 8-row columns (rows 6 and 7 zero), products and sums in the order
-/// of [`AccelerationMap`], so the figures are the baseline's bit for bit.
-#[cfg(target_arch = "x86_64")]
-struct AvxSampler<'s, 'a> {
-    s: &'s mut Sampler<'a>,
-    state: [[std::arch::x86_64::__m256d; 2]; NX],
-    input: [[std::arch::x86_64::__m256d; 2]; 2],
-    rate: [[std::arch::x86_64::__m256d; 2]; 2],
-}
-
-#[cfg(target_arch = "x86_64")]
-impl<'s, 'a> AvxSampler<'s, 'a> {
-    /// # Safety
-    /// The CPU must have AVX2: the sampler runs AVX instructions.
-    unsafe fn new(s: &'s mut Sampler<'a>) -> Self {
-        use std::arch::x86_64::{__m256d, _mm256_loadu_pd};
-        let pad = |c: &[f64; NQ]| -> [__m256d; 2] {
-            let v: [f64; 8] = std::array::from_fn(|i| if i < NQ { c[i] } else { 0.0 });
-            // SAFETY: AVX2 is the caller's promise; the loads read 4 of the 8 f64 of `v`.
-            unsafe {
-                [
-                    _mm256_loadu_pd(v.as_ptr()),
-                    _mm256_loadu_pd(v.as_ptr().add(4)),
-                ]
-            }
-        };
-        let (st, inp, rate) = s.map.columns();
-        Self {
-            state: std::array::from_fn(|j| pad(&st[j])),
-            input: std::array::from_fn(|j| pad(&inp[j])),
-            rate: std::array::from_fn(|j| pad(&rate[j])),
-            s,
+        let b = &mut self.buffers.block;
+        debug_assert_eq!(k, b.k0 + b.n, "samples arrive in order");
+        let t = b.n;
+        for j in 0..NX {
+            b.x[j][t] = x[j];
+        }
+        b.n = t + 1;
+        if b.n == BLOCK {
+            self.flush();
         }
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-impl SampleSink<NX> for AvxSampler<'_, '_> {
-    #[inline(always)]
-    fn sample(&mut self, k: usize, x: &State) {
-        use std::arch::x86_64::_mm256_storeu_pd;
-        use std::arch::x86_64::{__m256d, _mm256_add_pd, _mm256_mul_pd, _mm256_set1_pd};
-        // SAFETY: an AvxSampler exists only where AVX2 was detected (`new` is unsafe), and
-        // this inlines into `run_into_avx2`, compiled for AVX2.
-        unsafe {
-            let x: &[f64; NX] = x.as_ref();
-            let u: [f64; 2] = self.s.input.samples[k].into();
-            let r: [f64; 2] = self.s.input.rate(k).into();
-            // A macro, not a closure: a closure is a function of its own, which may be compiled
-            // without AVX and get its vectors through memory.
-            macro_rules! product {
-                ($cols:expr, $v:expr) => {{
-                    let (cols, v) = ($cols, $v);
-                    let a = _mm256_set1_pd(v[0]);
-                    let mut p = [_mm256_mul_pd(cols[0][0], a), _mm256_mul_pd(cols[0][1], a)];
-                    for j in 1..v.len() {
-                        let a = _mm256_set1_pd(v[j]);
-                        for h in 0..2 {
-                            p[h] = _mm256_add_pd(p[h], _mm256_mul_pd(cols[j][h], a));
-                        }
-                    }
-                    p
-                }};
-            }
-            let (ax, bu, br) = (
-                product!(&self.state, x),
-                product!(&self.input, &u),
-                product!(&self.rate, &r),
-            );
-            let mut acc8: [__m256d; 2] = ax;
-            let mut left8 = ax;
-            for h in 0..2 {
-                acc8[h] = _mm256_add_pd(_mm256_add_pd(ax[h], bu[h]), br[h]);
-                left8[h] = acc8[h];
-            }
-            if let Some(pr) = self.s.prev_rate {
-                // The interval before the sample had the previous rate.
-                let jump = product!(&self.rate, &[pr[0] - r[0], pr[1] - r[1]]);
-                for h in 0..2 {
-                    left8[h] = _mm256_add_pd(acc8[h], jump[h]);
-                }
-            }
-            let (mut acc, mut left) = ([0.0; 8], [0.0; 8]);
-            for h in 0..2 {
-                _mm256_storeu_pd(acc.as_mut_ptr().add(4 * h), acc8[h]);
-                _mm256_storeu_pd(left.as_mut_ptr().add(4 * h), left8[h]);
-            }
-            let acc: [f64; NQ] = std::array::from_fn(|i| acc[i]);
-            let left: [f64; NQ] = std::array::from_fn(|i| left[i]);
-            self.s.record(k, x, &u, &r, &acc, &left);
+impl Stage<'_> {
+    /// Process the block in flight (full, or the run's last samples).
+    #[inline(never)]
+    fn flush(&mut self) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is set only where the CPU was found to have AVX2.
+            unsafe { process_avx2(self) };
+            return;
         }
+        self.process();
+    }
+
+    /// Everything after the states, for the samples of the block in flight; the block is
+    /// emptied.
+    #[inline(always)]
+    fn process(&mut self) {
+        let b = &mut self.buffers.block;
+        let n = b.n.min(BLOCK);
+        if n == 0 {
+            return;
+        }
+        b.derive(self.input, &self.map, &self.tyres, self.rate_before);
+        let bf = &mut *self.buffers;
+        let last = bf.block.k0 + n == self.input.len();
+        self.meter.push_block(&bf.block, last);
+        let b = &bf.block;
+        bf.driver.extend_from_slice(&b.acc_right[dof::DRIVER][..n]);
+        bf.axle[0].extend_from_slice(&b.acc_right[dof::FRONT_AXLE][..n]);
+        bf.axle[1].extend_from_slice(&b.acc_right[dof::REAR_AXLE][..n]);
+        bf.load[0].extend_from_slice(&b.load[0][..n]);
+        bf.load[1].extend_from_slice(&b.load[1][..n]);
+        self.rate_before = [b.rate[0][n - 1], b.rate[1][n - 1]];
+        let b = &mut bf.block;
+        b.k0 += n;
+        b.n = 0;
     }
 }
 
-/// [`run_exact`] with the AVX2 recurrence and sampler (bit-identical figures, see
-/// [`FohDiscretisation::run_into_avx2`]).
+/// [`Stage::process`] compiled for AVX2: the same arithmetic, four samples per instruction.
 ///
 /// # Safety
 /// The CPU must have AVX2.
 #[cfg(target_arch = "x86_64")]
-unsafe fn run_exact_avx2(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
-    let samples = s.input.samples.as_slice();
-    // SAFETY: AVX2 is the caller's promise.
-    unsafe {
-        let mut avx = AvxSampler::new(s);
-        foh.run_into_avx2(samples, x0, &mut avx);
-    }
+#[target_feature(enable = "avx2")]
+unsafe fn process_avx2(s: &mut Stage<'_>) {
+    s.process();
 }
 
-/// The fastest of [`run_exact`] and [`run_exact_avx2`] this CPU runs (the same figures).
-fn run_exact_best(foh: &FohDiscretisation, x0: &State, s: &mut Sampler<'_>) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2, checked on the line above.
-        unsafe { run_exact_avx2(foh, x0, s) };
-        return;
-    }
-    run_exact(foh, x0, s);
+/// The exact recurrence feeding `s`, on the fastest build this CPU runs (the same figures).
+fn run_exact(foh: &FohDiscretisation, x0: &State, s: &mut Stage<'_>) {
+    let samples = s.input.samples.as_slice();
+    foh.run_best(samples, x0, s);
+    s.flush();
 }
 
 /// [`RunMetrics`] of the linear `model` driven by `input` under `run`, from the initial state
@@ -241,23 +150,17 @@ pub(super) fn linear_case_metrics(
         b.clear(input.len());
         let laws = crate::nonlinear::linear_laws(&model.params);
         let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);
-        let mut s = Sampler {
-            map: *model.acceleration_map(),
-            tyres: model.tyre_load_map(),
-            input,
-            meter: &mut meter,
-            buffers: b,
-            prev_rate: None,
-        };
+        let mut s = Stage::new(model, input, &mut meter, b, avx2_detected());
         match run.solver.kind.resolve(false) {
             SolverKind::Exact | SolverKind::Auto => {
                 run.solver.check_run(input)?;
                 let foh = FohDiscretisation::from_model(model, input.step_s)?;
-                run_exact_best(&foh, x0, &mut s);
+                run_exact(&foh, x0, &mut s);
             }
             _ => {
                 run.solver
                     .integrate(model, input, x0, &mut |k, x| s.sample(k, x))?;
+                s.flush();
             }
         }
         RunMetrics::compute(
@@ -274,16 +177,51 @@ pub(super) fn linear_case_metrics(
     })
 }
 
+impl<'a> Stage<'a> {
+    fn new(
+        model: &Model,
+        input: &'a SampledInput,
+        meter: &'a mut EnergyMeter,
+        buffers: &'a mut Buffers,
+        avx2: bool,
+    ) -> Self {
+        Self {
+            map: *model.acceleration_map(),
+            tyres: model.tyre_load_map(),
+            input,
+            meter,
+            buffers,
+            rate_before: [0.0; 2],
+            avx2,
+        }
+    }
+}
+
+/// Whether this CPU runs the AVX2 builds.
+fn avx2_detected() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::Input;
     use crate::params::BusParams;
 
-    /// The histories and the energy figures of one case through `run`.
-    fn through(run: impl FnOnce(&FohDiscretisation, &State, &mut Sampler<'_>)) -> Vec<u64> {
+    /// The histories and the energy figures of one case, through the block stage (`avx2`
+    /// chooses its build) or, with `None`, sample by sample through `Model` and
+    /// `EnergyMeter::push` as `simulate` computes them.
+    fn through(avx2: Option<bool>) -> Vec<u64> {
         let model = Model::new(&BusParams::ik301()).unwrap();
         // Two wheel tracks of a few sines, the rear one delayed: rates jump at every sample.
+        // 3001 samples: 46 full blocks and a partial one.
         let input = SampledInput {
             step_s: 1e-3,
             samples: (0..3001)
@@ -296,18 +234,38 @@ mod tests {
         };
         let laws = crate::nonlinear::linear_laws(&model.params);
         let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);
+        let foh = FohDiscretisation::from_model(&model, input.step_s).unwrap();
         let mut b = Buffers::default();
         b.clear(input.len());
-        let mut s = Sampler {
-            map: *model.acceleration_map(),
-            tyres: model.tyre_load_map(),
-            input: &input,
-            meter: &mut meter,
-            buffers: &mut b,
-            prev_rate: None,
-        };
-        let foh = FohDiscretisation::from_model(&model, input.step_s).unwrap();
-        run(&foh, &State::zeros(), &mut s);
+        match avx2 {
+            Some(avx2) => {
+                let mut s = Stage::new(&model, &input, &mut meter, &mut b, avx2);
+                foh.run_into(&input.samples, &State::zeros(), &mut s);
+                s.flush();
+            }
+            None => {
+                let mut states = Vec::new();
+                foh.run_into(&input.samples, &State::zeros(), &mut |_, x: &State| {
+                    states.push(*x)
+                });
+                for (k, x) in states.iter().enumerate() {
+                    let (u, r) = (input.samples[k], input.rate(k));
+                    let a = model.accelerations(x, &u, &r);
+                    let left = if k > 0 {
+                        a + model.rate_accelerations(&(input.rate(k - 1) - r))
+                    } else {
+                        a
+                    };
+                    meter.push(k, x, &input, &left, &a);
+                    b.driver.push(a[dof::DRIVER]);
+                    b.axle[0].push(a[dof::FRONT_AXLE]);
+                    b.axle[1].push(a[dof::REAR_AXLE]);
+                    let z = model.tyre_loads(x, &u, &r);
+                    b.load[0].push(z[0]);
+                    b.load[1].push(z[1]);
+                }
+            }
+        }
         let d = meter.finish(10.0);
         let mut bits: Vec<u64> = [&b.driver, &b.axle[0], &b.axle[1], &b.load[0], &b.load[1]]
             .into_iter()
@@ -316,19 +274,20 @@ mod tests {
             .collect();
         bits.extend(d.energy_j.to_array().map(f64::to_bits));
         bits.push(d.balance.road_work_j.to_bits());
+        bits.push(d.balance.residual_j.to_bits());
         bits
     }
 
     #[test]
-    #[cfg(target_arch = "x86_64")]
-    fn the_avx2_build_of_a_case_gives_the_baseline_bits() {
-        if !std::arch::is_x86_feature_detected!("avx2") {
-            return;
+    fn the_block_stage_gives_the_per_sample_bits() {
+        let reference = through(None);
+        assert_eq!(reference.len(), 5 * 3001 + 8);
+        assert!(
+            through(Some(false)) == reference,
+            "portable block build differs"
+        );
+        if avx2_detected() {
+            assert!(through(Some(true)) == reference, "AVX2 block build differs");
         }
-        let base = through(run_exact);
-        // SAFETY: AVX2 was detected above.
-        let avx2 = through(|f, x, s| unsafe { run_exact_avx2(f, x, s) });
-        assert_eq!(base.len(), 5 * 3001 + 7);
-        assert!(base == avx2, "AVX2 and baseline kernels differ");
     }
 }
