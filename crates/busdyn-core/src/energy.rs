@@ -158,6 +158,8 @@ struct LinkColumns {
     s: [[MaybeUninit<f64>; BLOCK + 1]; NL],
     v: [[MaybeUninit<f64>; BLOCK + 1]; NL],
     ha: [[MaybeUninit<f64>; BLOCK + 1]; NL],
+    /// h·s̈ at the left limit of lane t (the accelerations with the rate before the sample).
+    ha_left: [[MaybeUninit<f64>; BLOCK]; NL],
     /// [`hermite_square_420`] of each link's rate over the interval before lane t.
     square: [[MaybeUninit<f64>; BLOCK]; NL],
     /// The road's work on the front and rear tyres over the interval before lane t, J.
@@ -172,6 +174,7 @@ impl LinkColumns {
             s: [[u; BLOCK + 1]; NL],
             v: [[u; BLOCK + 1]; NL],
             ha: [[u; BLOCK + 1]; NL],
+            ha_left: [[u; BLOCK]; NL],
             square: [[u; BLOCK]; NL],
             work: [[u; BLOCK]; 2],
         }
@@ -423,15 +426,25 @@ impl EnergyMeter {
         let sq = std::array::from_fn(|i| {
             hermite_square_420(prev.v[i], prev.a[i], v_left[i], h * a_left[i])
         });
-        let h_12 = self.step_12_s;
         let work = std::array::from_fn(|j| {
             let t = [link::FRONT_TYRE, link::REAR_TYRE][j];
-            let (f0, c) = self.tyre_spring[j];
-            // ∫ s dt of the Hermite interpolant of s; ∫ ṡ dt = Δs exactly.
-            let int_s = h * (0.5 * (prev.s[t] + s[t]) + h_12 * (prev.v[t] - v_left[t]));
-            r_left[j] * (f0 * h + c * int_s + damping[t] * (s[t] - prev.s[t]))
+            let (s0, v0) = (prev.s[t], prev.v[t]);
+            self.tyre_work(j, damping[t], r_left[j], s0, v0, s[t], v_left[t])
         });
         (sq, work)
+    }
+
+    /// The road's work on tyre `j` (0 front, 1 rear; damping `b`) over an interval with road
+    /// rate `r`, J: `r ∫ (F_st + c s + b ṡ) dt`, with ∫ s dt of the Hermite interpolant of s
+    /// and ∫ ṡ dt = Δs exactly; `(s0, v0)` the compression and its rate at the start, `(s1, v1)`
+    /// at the end's left limit.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn tyre_work(&self, j: usize, b: f64, r: f64, s0: f64, v0: f64, s1: f64, v1: f64) -> f64 {
+        let (h, h_12) = (self.step_s, self.step_12_s);
+        let (f0, c) = self.tyre_spring[j];
+        let int_s = h * (0.5 * (s0 + s1) + h_12 * (v0 - v1));
+        r * (f0 * h + c * int_s + b * (s1 - s0))
     }
 
     /// [`Self::push_sample_arrays`] of every sample of a block in order (`last`: the block
@@ -471,17 +484,41 @@ impl EnergyMeter {
             let (x, u, r, _, right) = lane(t);
             m.set_end(t + 1, &self.linear_end(&x, &u, &r, &right));
         }
+        // The intervals' increments, link by link in straight loops over the lanes (a loop
+        // over samples that did every link at once stayed scalar).
+        let (p, h, n) = (&self.params, self.step_s, n.min(BLOCK));
         for t in start..n {
-            let (_, _, r, left, _) = lane(t);
-            let r_left = SampleBlock::lane(&b.rate_before, t);
-            // SAFETY: slots start..=n were written above, and start <= t < n.
-            let (prev, end) = unsafe { (m.end(t), m.end(t + 1)) };
-            let (q, w) = self.linear_interval(&damping, &prev, &r_left, &end, &r, &left);
-            for (col, q) in m.square.iter_mut().zip(q) {
-                col[t].write(q);
+            let a = compressions(p, &SampleBlock::lane(&b.acc_left, t), &[0.0; NU]);
+            for (col, a) in m.ha_left.iter_mut().zip(a) {
+                col[t].write(h * a);
             }
-            m.work[0][t].write(w[0]);
-            m.work[1][t].write(w[1]);
+        }
+        // SAFETY (every read below): ends slots start..=n and lanes start..n of `ha_left`
+        // were written above, `tyre_v_left` lanes start..n are written before they are read.
+        let get = |c: &[MaybeUninit<f64>], t: usize| unsafe { c[t].assume_init() };
+        for i in [
+            link::CUSHION,
+            link::SEAT,
+            link::FRONT_SUSPENSION,
+            link::REAR_SUSPENSION,
+        ] {
+            let (v, ha, hl) = (&m.v[i], &m.ha[i], &m.ha_left[i]);
+            for t in start..n {
+                let sq = hermite_square_420(get(v, t), get(ha, t), get(v, t + 1), get(hl, t));
+                m.square[i][t].write(sq);
+            }
+        }
+        for (j, i) in [link::FRONT_TYRE, link::REAR_TYRE].into_iter().enumerate() {
+            let (s, v, ha, hl) = (&m.s[i], &m.v[i], &m.ha[i], &m.ha_left[i]);
+            let (rate, before) = (&b.rate[j], &b.rate_before[j]);
+            for t in start..n {
+                // Only the tyres see the road rate in their compression rate.
+                let v_left = get(v, t + 1) + (before[t] - rate[t]);
+                let sq = hermite_square_420(get(v, t), get(ha, t), v_left, get(hl, t));
+                m.square[i][t].write(sq);
+                let (s0, v0, s1) = (get(s, t), get(v, t), get(s, t + 1));
+                m.work[j][t].write(self.tyre_work(j, damping[i], before[t], s0, v0, s1, v_left));
+            }
         }
         // The sums in sample order, as the per-sample path adds them.
         for t in start..n {
