@@ -115,15 +115,46 @@ fn run_interleaved<const N: usize>(sections: [&Biquad; N], x: &mut [f64], before
         u0 = y0;
     }
     let coef: [([f64; 3], [f64; 2]); N] = std::array::from_fn(|i| (sections[i].b, sections[i].a));
-    for v in x.iter_mut() {
-        let mut u = *v;
-        for ((b, a), st) in coef.iter().zip(&mut state) {
-            let y = b[0] * u + st[0];
-            st[0] = b[1] * u - a[0] * y + st[1];
-            st[1] = b[2] * u - a[1] * y;
-            u = y;
+    // Section i filters sample k − i in step k, so the sections of one step do not wait on
+    // each other and only each section's own state recursion is a chain. pipe[i] is the
+    // input waiting for section i (the output of section i − 1 one step ago).
+    let n = x.len();
+    let mut pipe = [0.0f64; N];
+    for k in 0..n + N - 1 {
+        if k >= N - 1 && k < n {
+            // Every section busy (the steady part): no range tests.
+            pipeline_step::<N, false>(&coef, k, x, &mut pipe, &mut state);
+        } else {
+            pipeline_step::<N, true>(&coef, k, x, &mut pipe, &mut state);
         }
-        *v = u;
+    }
+}
+
+/// Step `k` of [`run_interleaved`]'s pipeline: section i filters sample k − i; with `EDGE`,
+/// sections whose sample lies outside the record idle.
+#[inline(always)]
+fn pipeline_step<const N: usize, const EDGE: bool>(
+    coef: &[([f64; 3], [f64; 2]); N],
+    k: usize,
+    x: &mut [f64],
+    pipe: &mut [f64; N],
+    state: &mut [[f64; 2]; N],
+) {
+    for i in (0..N).rev() {
+        if EDGE && (k < i || k - i >= x.len()) {
+            continue;
+        }
+        let (b, a) = &coef[i];
+        let st = &mut state[i];
+        let u = if i == 0 { x[k] } else { pipe[i] };
+        let y = b[0] * u + st[0];
+        st[0] = b[1] * u - a[0] * y + st[1];
+        st[1] = b[2] * u - a[1] * y;
+        if i + 1 < N {
+            pipe[i + 1] = y;
+        } else {
+            x[k - i] = y;
+        }
     }
 }
 

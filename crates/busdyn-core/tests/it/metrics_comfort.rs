@@ -431,6 +431,24 @@ fn gravity_in_the_record_adds_nothing_and_is_reported() {
 }
 
 #[test]
+fn the_pipelined_cascade_equals_section_after_section_on_records_of_any_length() {
+    // apply_with_history runs the sections as a pipeline (section i on sample k − i); apply
+    // runs them one after another over the whole record. Same arithmetic, so the same bits,
+    // also for records shorter than the pipeline (its start and end overlap).
+    for w in Weighting::ALL {
+        let f = w.design(1000.0).unwrap();
+        for n in [0, 1, 2, 3, 4, 5, 7, 64] {
+            let x: Vec<f64> = (0..n).map(|k| (0.37 * k as f64).sin() + 0.1).collect();
+            assert_eq!(
+                f.apply_with_history(&x, 0.0),
+                f.apply(&x),
+                "{w}, {n} samples"
+            );
+        }
+    }
+}
+
+#[test]
 fn history_at_the_mean_is_mean_removal_from_rest() {
     // Every weighting blocks DC, so starting in the steady state of the mean equals removing
     // the mean and filtering from rest (linearity), and a zero history is rest itself.
