@@ -151,12 +151,38 @@ pub fn mtvv_exponential(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<f64> {
 
 /// [`mtvv_exponential`] of a checked signal with the recursion's α.
 fn mtvv_exponential_checked(aw: &[f64], alpha: f64) -> f64 {
-    let (mut m, mut max_m) = (0.0, 0.0f64);
-    for &v in aw {
-        m += alpha * (v * v - m);
-        max_m = max_m.max(m);
+    let mut m = ExpRunningMs::new(alpha);
+    aw.iter().for_each(|&v| m.push(v));
+    m.mtvv()
+}
+
+/// The exponential running mean square m_k = m_{k−1} + α (a_k² − m_{k−1}) from m_{−1} = 0,
+/// fed one sample at a time, and its largest value.
+struct ExpRunningMs {
+    alpha: f64,
+    m: f64,
+    max: f64,
+}
+
+impl ExpRunningMs {
+    fn new(alpha: f64) -> Self {
+        Self {
+            alpha,
+            m: 0.0,
+            max: 0.0,
+        }
     }
-    max_m.sqrt()
+
+    #[inline(always)]
+    fn push(&mut self, v: f64) {
+        self.m += self.alpha * (v * v - self.m);
+        self.max = self.max.max(self.m);
+    }
+
+    /// The maximum of the running r.m.s., in the signal's unit.
+    fn mtvv(&self) -> f64 {
+        self.max.sqrt()
+    }
 }
 
 /// Vibration dose value (ISO 2631-1 Eq. 5), VDV = (∫₀ᵀ a_w⁴ dt)^¼ = (Σ a_k⁴/fs)^¼, in
@@ -170,7 +196,12 @@ pub fn vdv(aw: &[f64], fs_hz: f64) -> Result<f64> {
 
 /// [`vdv`] of a checked signal and sample rate.
 fn vdv_checked(aw: &[f64], fs_hz: f64) -> f64 {
-    (reduce::sum_by(aw, |v| (v * v) * (v * v)) / fs_hz).powf(0.25)
+    vdv_of(reduce::sum_by(aw, |v| (v * v) * (v * v)), fs_hz)
+}
+
+/// VDV from Σ a_k⁴ at `fs_hz`.
+fn vdv_of(sum_fourths: f64, fs_hz: f64) -> f64 {
+    (sum_fourths / fs_hz).powf(0.25)
 }
 
 /// Estimated VDV, eVDV = 1.4·a_w·T^¼ (m/s^1.75), from the r.m.s. `aw_rms` (m/s²) over
@@ -297,18 +328,33 @@ impl ComfortMetrics {
             &format!("one τ = {tau_s} s running-r.m.s. window at fs = {fs_hz} Hz"),
         )?;
         let mean = reduce::sum(signal) / signal.len() as f64;
-        let weighted = w.design(fs_hz)?.apply_with_history(signal, mean);
-        // Both records are checked once here; the figures below read them unchecked.
-        validate::finite(&format!("{what} (weighted signal)"), &weighted)?;
-
         let n = signal.len();
+        let alpha = exp_alpha(fs_hz, tau_s)?;
+        // The figures that read a_w once, in order, are formed as the filter hands out its
+        // samples (the same sums, maxima and recursion as `rms_checked`, `vdv_checked`, `peak`
+        // and `mtvv_exponential_checked`, so the same bits); they overlap the filter's chain.
+        let (mut squares, mut fourths) = (reduce::StreamSum::new(n), reduce::StreamSum::new(n));
+        let (mut peak_abs, mut finite) = (0.0f64, true);
+        let mut exp_ms = ExpRunningMs::new(alpha);
+        let weighted = w.design(fs_hz)?.apply_with_history_each(signal, mean, |v| {
+            finite &= v.is_finite();
+            squares.push(v * v);
+            fourths.push((v * v) * (v * v));
+            peak_abs = peak_abs.max(v.abs());
+            exp_ms.push(v);
+        });
+        // Both records are checked once here; the figures below read them unchecked.
+        if !finite {
+            validate::finite(&format!("{what} (weighted signal)"), &weighted)?;
+        }
+
         let duration_s = n as f64 / fs_hz;
-        let aw = stats::rms_checked(&weighted);
+        let aw = stats::rms_of_sum(squares.total(), n);
         let mtvv_lin = mtvv_checked(&weighted, n_tau);
-        let vdv_val = vdv_checked(&weighted, fs_hz);
+        let vdv_val = vdv_of(fourths.total(), fs_hz);
         let t4 = duration_s.powf(0.25);
         let ratio = |x: f64| (aw > 0.0).then(|| x / aw);
-        let crest = ratio(peak(&weighted));
+        let crest = ratio(peak_abs);
         let mtvv_ratio = ratio(mtvv_lin);
         let vdv_ratio = ratio(vdv_val / t4);
         let over = |r: Option<f64>, limit: f64| r.is_some_and(|r| r > limit);
@@ -327,7 +373,7 @@ impl ComfortMetrics {
             aw,
             aw_freq: freq_domain::weighted_rms_freq_checked(signal, fs_hz, w)?,
             mtvv: mtvv_lin,
-            mtvv_exp: mtvv_exponential_checked(&weighted, exp_alpha(fs_hz, tau_s)?),
+            mtvv_exp: exp_ms.mtvv(),
             vdv: vdv_val,
             evdv: evdv(aw, duration_s),
             crest_factor: crest,

@@ -26,6 +26,45 @@ pub(crate) fn sum_by(x: &[f64], f: impl Fn(f64) -> f64) -> f64 {
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest
 }
 
+/// [`sum_by`] fed one term at a time, in record order, for a loop that produces the record as
+/// it goes: the same four partial sums and the same tail, so the same bits.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StreamSum {
+    acc: [f64; LANES],
+    rest: f64,
+    /// Terms that go to the four lanes (the record's length rounded down to a multiple of 4).
+    body: usize,
+    k: usize,
+}
+
+impl StreamSum {
+    /// A sum over a record of `n` terms.
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            acc: [0.0; LANES],
+            rest: 0.0,
+            body: n - n % LANES,
+            k: 0,
+        }
+    }
+
+    /// Add the next term.
+    #[inline(always)]
+    pub(crate) fn push(&mut self, v: f64) {
+        if self.k < self.body {
+            self.acc[self.k % LANES] += v;
+        } else {
+            self.rest += v;
+        }
+        self.k += 1;
+    }
+
+    /// The sum, combined as [`sum_by`] combines it.
+    pub(crate) fn total(&self) -> f64 {
+        (self.acc[0] + self.acc[1]) + (self.acc[2] + self.acc[3]) + self.rest
+    }
+}
+
 /// Σ x_k.
 #[inline]
 pub(crate) fn sum(x: &[f64]) -> f64 {
@@ -100,6 +139,20 @@ mod tests {
             let serial_max = x.iter().fold(-1.0f64, |m, v| m.max(v.abs()));
             assert_eq!(max_by(&x, -1.0, f64::abs), serial_max);
             assert!(all_finite(&x));
+        }
+    }
+
+    #[test]
+    fn a_streamed_sum_has_the_bits_of_sum_by_for_every_length() {
+        for n in 0..23 {
+            let x: Vec<f64> = (0..n).map(|k| (0.7 * k as f64).sin() * 1e3 + 0.1).collect();
+            let mut s = StreamSum::new(n);
+            x.iter().for_each(|&v| s.push(v * v));
+            assert_eq!(
+                s.total().to_bits(),
+                sum_by(&x, |v| v * v).to_bits(),
+                "{n} terms"
+            );
         }
     }
 

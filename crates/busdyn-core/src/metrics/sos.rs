@@ -102,7 +102,12 @@ impl Biquad {
 /// [`Biquad::run_from`] of each section in turn, sample by sample: the cascade filters `x` in
 /// place from the steady state of the input `before`.
 #[inline(always)]
-fn run_interleaved<const N: usize>(sections: [&Biquad; N], x: &mut [f64], before: f64) {
+fn run_interleaved<const N: usize>(
+    sections: [&Biquad; N],
+    x: &mut [f64],
+    before: f64,
+    each: &mut impl FnMut(f64),
+) {
     // Steady state of each section: its input is `before` times the DC gains ahead of it.
     let mut u0 = before;
     let mut state = [[0.0f64; 2]; N];
@@ -123,15 +128,15 @@ fn run_interleaved<const N: usize>(sections: [&Biquad; N], x: &mut [f64], before
     for k in 0..n + N - 1 {
         if k >= N - 1 && k < n {
             // Every section busy (the steady part): no range tests.
-            pipeline_step::<N, false>(&coef, k, x, &mut pipe, &mut state);
+            pipeline_step::<N, false>(&coef, k, x, &mut pipe, &mut state, each);
         } else {
-            pipeline_step::<N, true>(&coef, k, x, &mut pipe, &mut state);
+            pipeline_step::<N, true>(&coef, k, x, &mut pipe, &mut state, each);
         }
     }
 }
 
 /// Step `k` of [`run_interleaved`]'s pipeline: section i filters sample k − i; with `EDGE`,
-/// sections whose sample lies outside the record idle.
+/// sections whose sample lies outside the record idle. Each finished sample goes to `each`.
 #[inline(always)]
 fn pipeline_step<const N: usize, const EDGE: bool>(
     coef: &[([f64; 3], [f64; 2]); N],
@@ -139,6 +144,7 @@ fn pipeline_step<const N: usize, const EDGE: bool>(
     x: &mut [f64],
     pipe: &mut [f64; N],
     state: &mut [[f64; 2]; N],
+    each: &mut impl FnMut(f64),
 ) {
     for i in (0..N).rev() {
         if EDGE && (k < i || k - i >= x.len()) {
@@ -154,6 +160,7 @@ fn pipeline_step<const N: usize, const EDGE: bool>(
             pipe[i + 1] = y;
         } else {
             x[k - i] = y;
+            each(y);
         }
     }
 }
@@ -228,22 +235,35 @@ impl SosFilter {
     /// offset (gravity on an accelerometer) causes no start-up transient; with `before` = 0 this
     /// is exactly [`apply`](Self::apply).
     pub fn apply_with_history(&self, x: &[f64], before: f64) -> Vec<f64> {
+        self.apply_with_history_each(x, before, |_| {})
+    }
+
+    /// [`Self::apply_with_history`], handing each output sample to `each` in record order as
+    /// it leaves the cascade, so that figures of the output can be formed in the same loop.
+    pub(crate) fn apply_with_history_each(
+        &self,
+        x: &[f64],
+        before: f64,
+        mut each: impl FnMut(f64),
+    ) -> Vec<f64> {
         let mut y = x.to_vec();
+        let each = &mut each;
         // Each section alone is one long chain of dependent multiply-adds; run sample by sample
         // through all of them, the chains of neighbouring sections overlap in the CPU. Same
         // arithmetic per section, so the same numbers as section after section.
         match self.sections.as_slice() {
-            [a] => run_interleaved([a], &mut y, before),
-            [a, b] => run_interleaved([a, b], &mut y, before),
-            [a, b, c] => run_interleaved([a, b, c], &mut y, before),
-            [a, b, c, d] => run_interleaved([a, b, c, d], &mut y, before),
-            [a, b, c, d, e] => run_interleaved([a, b, c, d, e], &mut y, before),
+            [a] => run_interleaved([a], &mut y, before, each),
+            [a, b] => run_interleaved([a, b], &mut y, before, each),
+            [a, b, c] => run_interleaved([a, b, c], &mut y, before, each),
+            [a, b, c, d] => run_interleaved([a, b, c, d], &mut y, before, each),
+            [a, b, c, d, e] => run_interleaved([a, b, c, d, e], &mut y, before, each),
             sections => {
                 // The input of each section at steady state: `before` times the DC gains ahead.
                 let mut u0 = before;
                 for s in sections {
                     u0 = s.run_from(&mut y, u0);
                 }
+                y.iter().for_each(|&v| each(v));
             }
         }
         y

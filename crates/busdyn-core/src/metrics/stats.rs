@@ -82,7 +82,12 @@ pub fn rms(x: &[f64]) -> Result<f64> {
 
 /// [`rms`] of a signal its caller has already checked (non-empty, finite).
 pub(crate) fn rms_checked(x: &[f64]) -> f64 {
-    (reduce::sum_by(x, |v| v * v) / x.len() as f64).sqrt()
+    rms_of_sum(reduce::sum_by(x, |v| v * v), x.len())
+}
+
+/// R.m.s. √(Σx²/N) from the sum of squares of `n` samples.
+pub(crate) fn rms_of_sum(sum_squares: f64, n: usize) -> f64 {
+    (sum_squares / n as f64).sqrt()
 }
 
 /// The `q`-th percentile (0 ≤ q ≤ 100) of `x` with linear interpolation between order
