@@ -8,7 +8,7 @@
 //! the figures are the per-sample ones bit for bit.
 
 use crate::excitation::SampledInput;
-use crate::model::{AccelerationMap, Input, NQ, NU, NX, TyreLoadMap};
+use crate::model::{AccelerationMap, NQ, NU, NX, TyreLoadMap};
 
 /// Samples per block: 64 keeps a block's columns (about 16 KiB) in the L1 cache.
 pub(crate) const BLOCK: usize = 64;
@@ -38,6 +38,9 @@ pub(crate) struct SampleBlock {
     pub acc_left: [Column; NQ],
     /// Tyre loads [front, rear], N.
     pub load: [Column; 2],
+    /// The road rate after the last sample of the previous block (the rate before lane 0),
+    /// m/s.
+    carried_rate: [f64; NU],
 }
 
 impl Default for SampleBlock {
@@ -53,11 +56,39 @@ impl Default for SampleBlock {
             acc_right: [z; NQ],
             acc_left: [z; NQ],
             load: [z; 2],
+            carried_rate: [0.0; NU],
         }
     }
 }
 
 impl SampleBlock {
+    /// An empty block at the start of a run.
+    pub(crate) fn reset(&mut self) {
+        self.n = 0;
+        self.k0 = 0;
+        self.carried_rate = [0.0; NU];
+    }
+
+    /// Append the state `x` of the next sample; true when the block is full.
+    #[inline(always)]
+    pub(crate) fn push_state(&mut self, x: &[f64; NX]) -> bool {
+        let t = self.n;
+        for (col, &v) in self.x.iter_mut().zip(x) {
+            col[t] = v;
+        }
+        self.n = t + 1;
+        self.n == BLOCK
+    }
+
+    /// Empty the block for the samples that follow its `n`, carrying its last road rate.
+    pub(crate) fn advance(&mut self) {
+        if let Some(last) = self.n.min(BLOCK).checked_sub(1) {
+            self.carried_rate = [self.rate[0][last], self.rate[1][last]];
+        }
+        self.k0 += self.n;
+        self.n = 0;
+    }
+
     /// The state of lane `t`.
     #[inline(always)]
     pub(crate) fn state(&self, t: usize) -> [f64; NX] {
@@ -79,21 +110,17 @@ impl SampleBlock {
     pub(crate) fn lane<const C: usize>(cols: &[Column; C], t: usize) -> [f64; C] {
         std::array::from_fn(|j| cols[j][t])
     }
-}
 
-impl SampleBlock {
     /// Fill the road, the rates, q̈ at both limits and the tyre loads of the block's `n` states
     /// from `input`, with the arithmetic of [`SampledInput::rate`], [`AccelerationMap`] and
-    /// [`TyreLoadMap`]. `rate_before_first` is the rate of the interval before lane 0 (the
-    /// previous block's last rate; unused for a run's first sample, which has no interval
-    /// before it).
+    /// [`TyreLoadMap`]. Lane 0's rate before the sample is the one [`Self::advance`] carried
+    /// over (unused for a run's first sample, which has no interval before it).
     #[inline(always)]
     pub(crate) fn derive(
         &mut self,
         input: &SampledInput,
         map: &AccelerationMap,
         tyres: &TyreLoadMap,
-        rate_before_first: [f64; NU],
     ) {
         let n = self.n.min(BLOCK);
         if n == 0 {
@@ -105,20 +132,16 @@ impl SampleBlock {
                 self.u[m][t] = z[m];
             }
         }
-        // ζ̇_k = (ζ_{k+1} − ζ_k)/h (SampledInput::rate), the run's last sample taking the rate
-        // of the interval before it.
+        // ζ̇_k = (ζ_{k+1} − ζ_k)/h, SampledInput::rate's formula on the road column; the last
+        // lane's interval may lie beyond the block, or be the run's last one.
         let h = input.step_s;
-        let len = input.samples.len();
-        let tail = match (self.k0 + n - 1).min(len.saturating_sub(2)) {
-            k if k + 1 < len => (input.samples[k + 1] - input.samples[k]) / h,
-            _ => Input::zeros(), // a single sample has no interval
-        };
+        let tail = input.rate(self.k0 + n - 1);
         for m in 0..NU {
             for t in 0..n - 1 {
                 self.rate[m][t] = (self.u[m][t + 1] - self.u[m][t]) / h;
             }
             self.rate[m][n - 1] = tail[m];
-            self.rate_before[m][0] = rate_before_first[m];
+            self.rate_before[m][0] = self.carried_rate[m];
             for t in 1..n {
                 self.rate_before[m][t] = self.rate[m][t - 1];
             }

@@ -486,7 +486,7 @@ impl EnergyMeter {
         }
         // The intervals' increments, link by link in straight loops over the lanes (a loop
         // over samples that did every link at once stayed scalar).
-        let (p, h, n) = (&self.params, self.step_s, n.min(BLOCK));
+        let (p, h) = (&self.params, self.step_s);
         for t in start..n {
             let a = compressions(p, &SampleBlock::lane(&b.acc_left, t), &[0.0; NU]);
             for (col, a) in m.ha_left.iter_mut().zip(a) {
@@ -494,7 +494,7 @@ impl EnergyMeter {
             }
         }
         // SAFETY (every read below): ends slots start..=n and lanes start..n of `ha_left`
-        // were written above, `tyre_v_left` lanes start..n are written before they are read.
+        // were written above.
         let get = |c: &[MaybeUninit<f64>], t: usize| unsafe { c[t].assume_init() };
         for i in [
             link::CUSHION,

@@ -29,10 +29,14 @@ impl SampledInput {
     }
 
     /// Input rate on the interval starting at sample k, m/s (the last sample uses the interval
-    /// before it). The rate is right-continuous: at a kink it is the slope of the segment ahead.
+    /// before it; an input of fewer than two samples has no interval and a zero rate). The rate
+    /// is right-continuous: at a kink it is the slope of the segment ahead.
     #[inline]
     pub fn rate(&self, k: usize) -> Input {
         let n = self.samples.len();
+        if n < 2 {
+            return Input::zeros();
+        }
         let k = k.min(n - 2);
         (self.samples[k + 1] - self.samples[k]) / self.step_s
     }

@@ -20,6 +20,19 @@ impl<const N: usize, F: FnMut(usize, &SVector<f64, N>) + ?Sized> SampleSink<N> f
     }
 }
 
+/// Whether this CPU runs the AVX2 builds of the exact recurrence and the sweep's per-sample
+/// stage (checked at run time; false off x86-64).
+pub(crate) fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// The exact discretisation of the bus model: [`Foh`] with 12 states and 2 inputs.
 pub type FohDiscretisation = Foh<NX, NU>;
 
@@ -99,6 +112,21 @@ impl<const N: usize, const M: usize> Foh<N, M> {
         self.run_into(u, x0, out);
     }
 
+    /// The start of a run over `u` from `x0`: reports sample 0 to `out` and returns the
+    /// transformed state x̃_0 = x_0 − B1 u_0 the recurrence advances (`None` for no sample).
+    #[inline(always)]
+    fn start<S: SampleSink<N> + ?Sized>(
+        &self,
+        u: &[SVector<f64, M>],
+        x0: &SVector<f64, N>,
+        out: &mut S,
+    ) -> Option<[f64; N]> {
+        let u0 = u.first()?;
+        let x_init = x0 - self.b1 * u0;
+        out.sample(0, x0);
+        Some(std::array::from_fn(|i| x_init[i]))
+    }
+
     /// [`Self::run_samples`] into any [`SampleSink`]: generic and always inlined, so a sweep's
     /// per-sample work compiles into the recurrence loop.
     #[inline(always)]
@@ -116,12 +144,9 @@ impl<const N: usize, const M: usize> Foh<N, M> {
         let g_next: [[f64; N]; M] =
             std::array::from_fn(|j| std::array::from_fn(|i| self.gamma_next[(i, j)]));
         let b1: [[f64; N]; M] = std::array::from_fn(|j| std::array::from_fn(|i| self.b1[(i, j)]));
-        if u.is_empty() {
+        let Some(mut xs) = self.start(u, x0, out) else {
             return; // no sample, nothing to report
-        }
-        let x_init = x0 - self.b1 * u[0];
-        let mut xs: [f64; N] = std::array::from_fn(|i| x_init[i]);
-        out.sample(0, x0);
+        };
         for k in 0..u.len().saturating_sub(1) {
             let mut y = [0.0; N];
             for (col, &xj) in phi.iter().zip(&xs) {
@@ -181,12 +206,9 @@ impl Foh<NX, NU> {
         let g_now: [V12; NU] = std::array::from_fn(|j| column(self.gamma_now.as_slice(), j));
         let g_next: [V12; NU] = std::array::from_fn(|j| column(self.gamma_next.as_slice(), j));
         let b1: [V12; NU] = std::array::from_fn(|j| column(self.b1.as_slice(), j));
-        if u.is_empty() {
+        let Some(mut xs) = self.start(u, x0, out) else {
             return; // no sample, nothing to report
-        }
-        let x_init = x0 - self.b1 * u[0];
-        let mut xs: [f64; NX] = std::array::from_fn(|i| x_init[i]);
-        out.sample(0, x0);
+        };
         for k in 0..u.len().saturating_sub(1) {
             let mut y: V12 = [_mm256_setzero_pd(); 3];
             for (col, &xj) in phi.iter().zip(&xs) {
@@ -225,7 +247,7 @@ impl Foh<NX, NU> {
     #[inline(always)]
     pub fn run_best<S: SampleSink<NX> + ?Sized>(&self, u: &[Input], x0: &State, out: &mut S) {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if avx2_available() {
             // SAFETY: the CPU has AVX2, checked on the line above.
             unsafe { self.run_into_avx2(u, x0, out) };
             return;

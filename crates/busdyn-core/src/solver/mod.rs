@@ -10,6 +10,7 @@ mod rk4;
 use std::str::FromStr;
 
 pub use dopri5::Dopri5;
+pub(crate) use exact::avx2_available;
 pub use exact::{Exact, Foh, FohDiscretisation, SampleSink};
 pub use rk4::Rk4;
 

@@ -38,8 +38,7 @@ impl Buffers {
             v.clear();
             v.reserve(n);
         }
-        self.block.n = 0;
-        self.block.k0 = 0;
+        self.block.reset();
     }
 }
 
@@ -58,8 +57,6 @@ struct Stage<'a> {
     input: &'a SampledInput,
     meter: &'a mut EnergyMeter,
     buffers: &'a mut Buffers,
-    /// The road rate after the last sample of the previous block, m/s.
-    rate_before: [f64; 2],
     /// The CPU has AVX2: blocks are processed by a build of [`Self::process`] for it.
     avx2: bool,
 }
@@ -69,12 +66,7 @@ impl SampleSink<NX> for Stage<'_> {
     fn sample(&mut self, k: usize, x: &State) {
         let b = &mut self.buffers.block;
         debug_assert_eq!(k, b.k0 + b.n, "samples arrive in order");
-        let t = b.n;
-        for j in 0..NX {
-            b.x[j][t] = x[j];
-        }
-        b.n = t + 1;
-        if b.n == BLOCK {
+        if b.push_state(x.as_ref()) {
             self.flush();
         }
     }
@@ -102,7 +94,7 @@ impl Stage<'_> {
         if n == 0 {
             return;
         }
-        b.derive(self.input, &self.map, &self.tyres, self.rate_before);
+        b.derive(self.input, &self.map, &self.tyres);
         let bf = &mut *self.buffers;
         let last = bf.block.k0 + n == self.input.len();
         self.meter.push_block(&bf.block, last);
@@ -112,10 +104,7 @@ impl Stage<'_> {
         bf.axle[1].extend_from_slice(&b.acc_right[dof::REAR_AXLE][..n]);
         bf.load[0].extend_from_slice(&b.load[0][..n]);
         bf.load[1].extend_from_slice(&b.load[1][..n]);
-        self.rate_before = [b.rate[0][n - 1], b.rate[1][n - 1]];
-        let b = &mut bf.block;
-        b.k0 += n;
-        b.n = 0;
+        bf.block.advance();
     }
 }
 
@@ -150,7 +139,7 @@ pub(super) fn linear_case_metrics(
         b.clear(input.len());
         let laws = crate::nonlinear::linear_laws(&model.params);
         let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);
-        let mut s = Stage::new(model, input, &mut meter, b, avx2_detected());
+        let mut s = Stage::new(model, input, &mut meter, b, crate::solver::avx2_available());
         match run.solver.kind.resolve(false) {
             SolverKind::Exact | SolverKind::Auto => {
                 run.solver.check_run(input)?;
@@ -191,21 +180,8 @@ impl<'a> Stage<'a> {
             input,
             meter,
             buffers,
-            rate_before: [0.0; 2],
             avx2,
         }
-    }
-}
-
-/// Whether this CPU runs the AVX2 builds.
-fn avx2_detected() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
     }
 }
 
@@ -286,7 +262,7 @@ mod tests {
             through(Some(false)) == reference,
             "portable block build differs"
         );
-        if avx2_detected() {
+        if crate::solver::avx2_available() {
             assert!(through(Some(true)) == reference, "AVX2 block build differs");
         }
     }

@@ -242,3 +242,21 @@ fn an_empty_input_reports_no_sample_and_does_not_panic() {
         .unwrap();
     assert_eq!((calls, stats.accepted_steps), (0, 0));
 }
+
+#[test]
+fn a_one_sample_input_has_a_zero_rate_and_one_reported_state() {
+    // Bad input: one sample has no interval, so no rate (this indexed past the end before).
+    let model = Model::new(&BusParams::ik301()).unwrap();
+    let one = busdyn_core::excitation::SampledInput {
+        step_s: 1e-3,
+        samples: vec![busdyn_core::model::Input::new(0.01, -0.02)],
+    };
+    assert_eq!(one.rate(0), busdyn_core::model::Input::zeros());
+    assert_eq!(one.rate(5), busdyn_core::model::Input::zeros());
+    let foh = busdyn_core::solver::FohDiscretisation::from_model(&model, 1e-3).unwrap();
+    let mut seen = Vec::new();
+    foh.run_best(&one.samples, &State::zeros(), &mut |k, _: &State| {
+        seen.push(k)
+    });
+    assert_eq!(seen, vec![0]);
+}
