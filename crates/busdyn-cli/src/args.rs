@@ -67,8 +67,10 @@ pub struct RunArgs {
     pub rtol: Option<f64>,
     #[arg(long, value_parser = Float, help = with_default("dopri5 absolute tolerance (state units: m, rad, m/s, rad/s)", format!("{:e}", defaults::ATOL)))]
     pub atol: Option<f64>,
-    /// Initial state: zero (as in the paper) or equilibrium (at rest on the road at t = 0).
-    #[arg(long, default_value = "zero", value_parser = Choice::<InitialState>::new(&InitialState::NAMES))]
+    /// Initial state: equilibrium (static equilibrium on the road under the wheels at t = 0,
+    /// moving with the mean grade) or zero (the paper's convention: at rest on a level road
+    /// through the rear wheel's start).
+    #[arg(long, default_value_t = InitialState::default(), value_parser = Choice::<InitialState>::new(&InitialState::NAMES))]
     pub initial: InitialState,
     /// Front-wheel position on the profile at t = 0, m; default: rear wheel on the first point.
     #[arg(long, value_name = "M", value_parser = Float)]

@@ -154,6 +154,11 @@ fn print_summary(
     writeln!(out, "road: {road}")?;
     writeln!(
         out,
+        "road datum: {}",
+        sim.response.road_reference.describe()
+    )?;
+    writeln!(
+        out,
         "run: {} km/h, {} s, dt {} s ({} samples), solver {}, initial {}",
         r.speed_kmh,
         r.duration_s,

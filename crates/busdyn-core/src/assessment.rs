@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use crate::energy::Dissipation;
 use crate::error::{BusdynError, Result};
+use crate::excitation::RoadReference;
 use crate::metrics::comfort::ComfortMetrics;
 use crate::metrics::road_load::{AxleLoadMetrics, spatial_damage_95};
 use crate::metrics::stats::SignalStats;
@@ -48,6 +49,12 @@ pub struct RunMetrics {
     pub dissipation: Dissipation,
     /// Lift-offs, separations and stop impacts of a nonlinear run; `None` for a linear run.
     pub events: Option<NonlinearEvents>,
+    /// Datum, start and mean grade of the road under the wheels; `None` for metrics of
+    /// histories that came without their sampled road.
+    pub road: Option<RoadReference>,
+    /// What the road's reference tells the user (see [`RoadReference::warnings`]).
+    #[serde(skip)]
+    road_warnings: Vec<String>,
 }
 
 /// What [`RunMetrics::compute`] reads besides the time histories it always needs.
@@ -60,6 +67,8 @@ pub struct RunExtras<'a> {
     pub dissipation: Dissipation,
     /// The run's nonlinear events.
     pub events: Option<NonlinearEvents>,
+    /// The road's datum, start and grade under the wheels.
+    pub road: Option<RoadReference>,
 }
 
 impl RunMetrics {
@@ -124,6 +133,11 @@ impl RunMetrics {
             seat_contact_loss_fraction: lost as f64 / driver_acc.len() as f64,
             dissipation: extras.dissipation,
             events: extras.events,
+            road: extras.road,
+            road_warnings: extras
+                .road
+                .map(|r| r.warnings(run.initial))
+                .unwrap_or_default(),
         })
     }
 
@@ -143,6 +157,7 @@ impl RunMetrics {
                 seat_contact_force_n: r.nonlinear.as_ref().map(|_| r.contact_force_n.as_slice()),
                 dissipation: r.dissipation,
                 events: r.nonlinear.as_ref().map(|n| n.events),
+                road: Some(r.road_reference),
             },
         )
     }
@@ -150,7 +165,7 @@ impl RunMetrics {
     /// Warnings a user must see: loss of tyre or seat contact (the linear model is then no
     /// longer valid) and the ISO 2631-1 indicators that the basic method is not enough.
     pub fn warnings(&self) -> Vec<String> {
-        let mut w = Vec::new();
+        let mut w = self.road_warnings.clone();
         // A clipped load or contact force never goes below zero: then the model (nonlinear)
         // is still valid and the user only learns how often contact is lost.
         for (name, a) in [

@@ -3,6 +3,13 @@
 //! time grid (so the wheelbase delay l/V is exact at every sample, never rounded to whole steps),
 //! and the input between samples is the straight line through them. Every solver integrates this
 //! same piecewise-linear input, so they can be compared to round-off.
+//!
+//! Elevations are referred to the road under the rear wheel at t = 0 (docs/excitation.md,
+//! "Datum, start and grade"): an absolute datum (a profile at 583 m above sea level) is a
+//! constant that a vehicle model of displacements from equilibrium cannot see, and removing it
+//! keeps the state small, so round-off does not eat the millimetres of roughness.
+
+use serde::Serialize;
 
 use crate::error::{BusdynError, Result};
 use crate::model::Input;
@@ -13,8 +20,96 @@ use crate::road::Profile;
 pub struct SampledInput {
     /// Sample step h, s.
     pub step_s: f64,
-    /// `[ζ1, ζ2]` at each sample, m.
+    /// `[ζ1, ζ2]` at each sample, referred to [`RoadReference::datum_m`], m.
     pub samples: Vec<Input>,
+    /// Where the profile's elevations were referred from, and what the run saw of its grade.
+    pub reference: RoadReference,
+}
+
+/// How a run's wheel inputs relate to the profile they were sampled from: the datum removed,
+/// where on the profile the run starts, and the mean grade the wheels climb.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct RoadReference {
+    /// Profile elevation under the rear wheel at t = 0, subtracted from every input, m.
+    pub datum_m: f64,
+    /// Rear-wheel position along the profile at t = 0 (the profile's own distance axis), m.
+    pub rear_start_m: f64,
+    /// Front-wheel position along the profile at t = 0, m.
+    pub front_start_m: f64,
+    /// Mean grade over the run (least-squares slope of both wheels' elevation against distance;
+    /// positive uphill), m/m.
+    pub mean_grade: f64,
+    /// Front-wheel elevation minus rear-wheel elevation at t = 0, m.
+    pub start_height_difference_m: f64,
+    /// R.m.s. of the wheels' elevations about the mean-grade line over the run (the road's own
+    /// roughness as the wheels meet it), m.
+    pub roughness_rms_m: f64,
+    /// The profile's points are not uniformly spaced: [smallest, largest] interval, m (the
+    /// wheel inputs are linearly interpolated at the wheels' exact positions either way).
+    pub nonuniform_spacing_m: Option<[f64; 2]>,
+    /// The profile's elevations look like another length unit (see
+    /// [`crate::road::suspect_units`]).
+    pub suspect_units: Option<crate::road::SuspectUnits>,
+}
+
+impl RoadReference {
+    /// The mean grade's rate under wheels moving at `speed_m_s`, m/s.
+    pub fn grade_rate_m_s(&self, speed_m_s: f64) -> f64 {
+        self.mean_grade * speed_m_s
+    }
+
+    /// One line for summaries: datum, start and mean grade (and the spacing when irregular).
+    pub fn describe(&self) -> String {
+        let mut s = format!(
+            "elevations referred to the road under the rear wheel at t = 0 ({:.4} m on the              profile's datum); rear wheel starts at {:.3} m, front at {:.3} m; mean grade {:+.3} %",
+            self.datum_m,
+            self.rear_start_m,
+            self.front_start_m,
+            100.0 * self.mean_grade
+        );
+        if let Some([lo, hi]) = self.nonuniform_spacing_m {
+            s.push_str(&format!(
+                "; non-uniform spacing {lo:.4}-{hi:.4} m, linearly interpolated at the wheels'                  positions"
+            ));
+        }
+        s
+    }
+
+    /// What a user must be told about the start: with the zero initial state (the paper's
+    /// convention: the vehicle at rest in its static equilibrium on a level road) the front
+    /// wheel starts at another height than the rear by more than the road's r.m.s., so the run
+    /// begins with a spring preload that the road does not have.
+    pub fn warnings(&self, initial: crate::run::InitialState) -> Vec<String> {
+        let mut w: Vec<String> = self.suspect_units.iter().map(|s| s.message()).collect();
+        let d = self.start_height_difference_m;
+        if initial == crate::run::InitialState::Zero && d.abs() > self.roughness_rms_m {
+            w.push(format!(
+                "zero initial state: the front wheel starts {:.4} m {} the rear (the road's                  r.m.s. over the run is {:.4} m), so the run starts with a transient the road                  does not cause; the default initial state (equilibrium) starts at rest on the                  road under the wheels",
+                d.abs(),
+                if d > 0.0 { "above" } else { "below" },
+                self.roughness_rms_m
+            ));
+        }
+        w
+    }
+}
+
+/// Least-squares line `a + b·i` through `y` at i = 0, 1, …: (a, b).
+fn line_fit(y: impl ExactSizeIterator<Item = f64> + Clone) -> (f64, f64) {
+    let n = y.len() as f64;
+    if n < 2.0 {
+        return (y.clone().next().unwrap_or(0.0), 0.0);
+    }
+    let im = 0.5 * (n - 1.0);
+    let ym = y.clone().sum::<f64>() / n;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (i, v) in y.enumerate() {
+        let di = i as f64 - im;
+        sxy += di * (v - ym);
+        sxx += di * di;
+    }
+    let b = sxy / sxx;
+    (ym - b * im, b)
 }
 
 impl SampledInput {
@@ -127,10 +222,53 @@ impl WheelPath {
         }
         let (mut front, mut rear) = (road.cursor(), road.cursor());
         let mut samples = Vec::with_capacity(n);
+        let datum = rear.at(need_from);
         for k in 0..n {
             let xf = s0 + self.speed_m_s * (k as f64 * step_s);
-            samples.push(Input::new(front.at(xf), rear.at(xf - self.wheelbase_m)));
+            samples.push(Input::new(
+                front.at(xf) - datum,
+                rear.at(xf - self.wheelbase_m) - datum,
+            ));
         }
-        Ok(SampledInput { step_s, samples })
+        let reference = self.reference(road, datum, s0, step_s, &samples);
+        Ok(SampledInput {
+            step_s,
+            samples,
+            reference,
+        })
+    }
+
+    /// The reference of inputs sampled from `road` with the rear wheel's elevation `datum`
+    /// at t = 0 removed and the front wheel starting at `s0`.
+    fn reference(
+        &self,
+        road: &Profile,
+        datum: f64,
+        s0: f64,
+        step_s: f64,
+        samples: &[Input],
+    ) -> RoadReference {
+        // Both wheels' elevations against time; the slope over distance is rate / V.
+        let fits = [0, 1].map(|j| line_fit(samples.iter().map(move |u| u[j])));
+        let ds = self.speed_m_s * step_s;
+        let mean_grade = 0.5 * (fits[0].1 + fits[1].1) / ds;
+        let mut ss = 0.0;
+        for (k, u) in samples.iter().enumerate() {
+            for (j, (a, b)) in fits.iter().enumerate() {
+                let e = u[j] - (a + b * k as f64);
+                ss += e * e;
+            }
+        }
+        let roughness_rms_m = (ss / (2 * samples.len()).max(1) as f64).sqrt();
+        RoadReference {
+            datum_m: datum,
+            rear_start_m: s0 - self.wheelbase_m,
+            front_start_m: s0,
+            mean_grade,
+            start_height_difference_m: samples.first().map_or(0.0, |u| u[0] - u[1]),
+            roughness_rms_m,
+            nonuniform_spacing_m: road.spacing_range_if_nonuniform(),
+            suspect_units: road.suspect_units,
+        }
     }
 }

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::defaults;
 use crate::energy::{Dissipation, EnergyMeter};
 use crate::error::{BusdynError, Result};
-use crate::excitation::{SampledInput, WheelPath};
+use crate::excitation::{RoadReference, SampledInput, WheelPath};
 use crate::model::{Input, Model, NQ, State, Vec6, dof};
 use crate::nonlinear::Nonlinear;
 use crate::nonlinear::{
@@ -23,10 +23,14 @@ use crate::solver::{SolverConfig, SolverStats};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum InitialState {
-    /// All displacements and velocities zero (static equilibrium on a level road), as in the paper.
-    #[default]
+    /// All displacements and velocities zero: static equilibrium on a level road through the
+    /// road under the rear wheel at t = 0, at rest, as in the paper. A front wheel that starts
+    /// higher or lower than the rear then starts with a spring preload the road does not cause
+    /// (warned when larger than the road's r.m.s.).
     Zero,
-    /// Static equilibrium on the road elevations under the wheels at t = 0, at rest.
+    /// Static equilibrium on the road elevations under the wheels at t = 0, moving with the
+    /// run's mean grade (so a steady grade starts in its steady state): the default.
+    #[default]
     Equilibrium,
 }
 
@@ -40,6 +44,12 @@ impl InitialState {
             Self::Zero => "zero",
             Self::Equilibrium => "equilibrium",
         }
+    }
+}
+
+impl std::fmt::Display for InitialState {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -65,7 +75,8 @@ pub const MAX_RK4_STEPS: f64 = 1e10;
 /// and the 32 output columns.
 pub const BYTES_PER_SAMPLE: f64 = ((crate::model::NX + 2 + 32) * 8) as f64;
 
-/// Settings of one run; `Default` is the paper's nominal run (80 km/h, 7 s, 1 kHz, exact, zero).
+/// Settings of one run; `Default` is the paper's nominal run (80 km/h, 7 s, 1 kHz, exact),
+/// started in static equilibrium on the road under the wheels.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RunConfig {
     /// Forward speed, km/h.
@@ -90,7 +101,7 @@ impl Default for RunConfig {
             duration_s: defaults::DURATION_S,
             dt_s: defaults::DT_S,
             solver: SolverConfig::default(),
-            initial: InitialState::Zero,
+            initial: InitialState::default(),
             front_start_m: None,
         }
     }
@@ -187,14 +198,25 @@ impl RunConfig {
             .sample(road, self.dt_s, self.n_samples())
     }
 
-    /// Initial state for `model` and the inputs at t = 0.
-    pub fn initial_state(&self, model: &Model, u0: &Input) -> Result<State> {
+    /// Initial state for `model` and the sampled wheel inputs: zero, or the static equilibrium
+    /// on the inputs at t = 0 with the velocity of the run's mean grade — q̇ is the static
+    /// response to both wheels rising at the grade's rate V·g (for a vehicle on its tyres, a
+    /// rigid heave at V·g), so a steady grade adds nothing but its own rigid motion.
+    pub fn initial_state(&self, model: &Model, input: &SampledInput) -> Result<State> {
+        let Some(u0) = input.samples.first() else {
+            return Ok(State::zeros());
+        };
         Ok(match self.initial {
             InitialState::Zero => State::zeros(),
             InitialState::Equilibrium => {
                 let q = model.static_deflection(u0)?;
+                let r = input.reference.grade_rate_m_s(self.speed_m_s());
                 let mut x = State::zeros();
                 x.fixed_rows_mut::<NQ>(0).copy_from(&q);
+                if r != 0.0 {
+                    let v = model.static_deflection(&Input::new(r, r))?;
+                    x.fixed_rows_mut::<NQ>(NQ).copy_from(&v);
+                }
                 x
             }
         })
@@ -247,6 +269,9 @@ pub struct Response {
     /// What only the nonlinear model reports (contact and stop flags, damper forces); `None`
     /// for a linear run.
     pub nonlinear: Option<NonlinearResponse>,
+    /// The datum, start and mean grade of the road under the wheels (the `road_*` columns
+    /// are referred to its datum).
+    pub road_reference: RoadReference,
 }
 
 /// Time histories only the nonlinear model has, one value per output sample.
@@ -432,6 +457,7 @@ impl Response {
             contact_force_n: acc.iter().map(|a| p.m_d * (G + a[dof::DRIVER])).collect(),
             dissipation: linear_dissipation(model, input, states, &acc, speed_m_s),
             nonlinear: None,
+            road_reference: input.reference,
         }
     }
 
@@ -458,6 +484,7 @@ impl Response {
             suspension_deflection_m: [col(), col()],
             suspension_force_n: [col(), col()],
             contact_force_n: col(),
+            road_reference: input.reference,
             ..Self::default()
         };
         let mut acc = Vec::with_capacity(n);
@@ -691,7 +718,7 @@ pub fn integrate(
     };
     let model = Model::new(params)?;
     let input = run.sample_input(road, params.wheelbase())?;
-    let x0 = run.initial_state(&model, &input.samples[0])?;
+    let x0 = run.initial_state(&model, &input)?;
     let mut states = Vec::with_capacity(input.len());
     let mut keep = |_: usize, x: &State| states.push(*x);
     let solver_stats = match &nl {

@@ -77,18 +77,27 @@ impl Profile {
         let head = reader
             .fill_buf()
             .map_err(|e| crate::io::io_error("read", path, &e))?;
-        match detect(head, &source, is_erd_name(path))? {
-            ProfileFormat::Erd => read_erd(reader, &source)?.to_profile(&source),
-            ProfileFormat::Csv => profile_from_csv_reader(reader, &source),
-        }
+        let p = match detect(head, &source, is_erd_name(path))? {
+            ProfileFormat::Erd => read_erd(reader, &source)?.to_profile(&source)?,
+            ProfileFormat::Csv => profile_from_csv_reader(reader, &source)?,
+        };
+        Ok(p.with_unit_check())
+    }
+
+    /// The profile with [`Profile::suspect_units`] judged from its IRI: what every reader of
+    /// measured data does.
+    fn with_unit_check(mut self) -> Self {
+        self.suspect_units = crate::road::suspect_units(&self);
+        self
     }
 
     /// Parse profile text (CSV or text ERD, chosen by content); `source` names it in errors.
     pub fn from_text(text: &str, source: &str) -> Result<Self> {
-        match detect(text.as_bytes(), source, false)? {
-            ProfileFormat::Erd => profile_from_erd_str(text, source),
-            ProfileFormat::Csv => profile_from_csv_str(text, source),
-        }
+        let p = match detect(text.as_bytes(), source, false)? {
+            ProfileFormat::Erd => profile_from_erd_str(text, source)?,
+            ProfileFormat::Csv => profile_from_csv_str(text, source)?,
+        };
+        Ok(p.with_unit_check())
     }
 
     /// The format `Profile::from_text` would read `text` as.

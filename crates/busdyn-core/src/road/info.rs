@@ -74,6 +74,7 @@ impl RoadInfo {
         let (p, note) = profile.on_uniform_grid()?;
         let p = p.as_ref();
         let mut notes: Vec<String> = note.into_iter().collect();
+        notes.extend(profile.suspect_units.map(|s| s.message()));
         let dx = p.mean_spacing();
         let iri = if dx <= IRI_MAX_SPACING_M {
             Some(ProfileIri::of(p, segment_m)?)

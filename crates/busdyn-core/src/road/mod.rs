@@ -14,6 +14,7 @@ mod options;
 mod profile;
 mod spec;
 mod spectrum;
+mod units;
 
 pub use crate::io::erd::{profile_from_erd_str, profile_to_erd_string};
 pub use crate::io::road_csv::{profile_from_csv_str, profile_to_csv_string};
@@ -42,3 +43,4 @@ pub use profile::{
 };
 pub use spec::RoadSpec;
 pub use spectrum::{ClassBand, ISO8608_FIT_BAND, Iso8608Fit, MIN_FIT_BANDS, RoadPsd, class_limits};
+pub use units::{MIN_UNIT_CHECK_LENGTH_M, PLAUSIBLE_IRI_M_KM, SuspectUnits, suspect_units};

@@ -28,6 +28,10 @@ pub struct Profile {
     /// the profile pass with at least half their power (−3 dB), or `None` if it was not
     /// filtered; the ISO 8608 fit keeps to it (a filter's stop band is not road roughness).
     pub pass_band_cycles_m: Option<[f64; 2]>,
+    /// Set when the profile was read from a file whose elevations look like another length
+    /// unit than the one they were read in (see [`super::suspect_units`]); every run and
+    /// summary of it warns.
+    pub suspect_units: Option<super::SuspectUnits>,
 }
 
 impl Profile {
@@ -46,6 +50,7 @@ impl Profile {
             source,
             features: Vec::new(),
             pass_band_cycles_m: None,
+            suspect_units: None,
         })
     }
 
@@ -71,6 +76,7 @@ impl Profile {
             source,
             features: Vec::new(),
             pass_band_cycles_m: None,
+            suspect_units: None,
         })
     }
 
@@ -135,6 +141,22 @@ impl Profile {
             .then_some(dx)
     }
 
+    /// The smallest and largest point interval, m, when the spacing is not uniform (see
+    /// [`Profile::uniform_spacing`]); `None` for a uniformly spaced profile.
+    pub fn spacing_range_if_nonuniform(&self) -> Option<[f64; 2]> {
+        if self.uniform_spacing().is_some() {
+            return None;
+        }
+        let (lo, hi) = self
+            .distance_m
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold((f64::INFINITY, 0.0_f64), |(lo, hi), d| {
+                (lo.min(d), hi.max(d))
+            });
+        Some([lo, hi])
+    }
+
     /// The profile linearly interpolated onto a uniform grid of `spacing_m` from its first
     /// point (the last point is dropped if the length is not a whole number of spacings).
     /// Every track is resampled; the resampling is recorded in [`features`](Self::features).
@@ -172,6 +194,7 @@ impl Profile {
         };
         p.features = self.features.clone();
         p.pass_band_cycles_m = self.pass_band_cycles_m;
+        p.suspect_units = self.suspect_units;
         p.features
             .push(format!("resampled to {spacing_m} m (linear interpolation)"));
         Ok(p)
@@ -262,6 +285,7 @@ impl Profile {
             source: self.source.clone(),
             features: self.features.clone(),
             pass_band_cycles_m: self.pass_band_cycles_m,
+            suspect_units: self.suspect_units,
         }
     }
 }

@@ -726,7 +726,7 @@ fn evaluate(case: &Case, road: &Profile, shared: Option<&SampledInput>) -> Resul
             &owned
         }
     };
-    let x0 = case.run.initial_state(&model, &input.samples[0])?;
+    let x0 = case.run.initial_state(&model, input)?;
     let Some(nl) = &case.nonlinear else {
         return streaming::linear_case_metrics(&model, &case.run, input, &x0);
     };
@@ -766,6 +766,7 @@ fn evaluate(case: &Case, road: &Profile, shared: Option<&SampledInput>) -> Resul
             seat_contact_force_n: Some(&contact),
             dissipation: meter.finish(case.run.speed_m_s()),
             events: Some(events.finish()),
+            road: Some(input.reference),
         },
     )
 }

@@ -160,6 +160,7 @@ pub(super) fn linear_case_metrics(
             [&b.load[0], &b.load[1]],
             RunExtras {
                 dissipation: meter.finish(run.speed_m_s()),
+                road: Some(input.reference),
                 ..RunExtras::default()
             },
         )
@@ -207,6 +208,7 @@ mod tests {
                     Input::new(z(t), z(t - 0.25))
                 })
                 .collect(),
+            reference: Default::default(),
         };
         let laws = crate::nonlinear::linear_laws(&model.params);
         let mut meter = EnergyMeter::new(&model.params, &laws, input.step_s);

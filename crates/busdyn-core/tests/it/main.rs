@@ -21,6 +21,7 @@ mod nonlinear_params;
 mod params;
 mod recommend;
 mod road;
+mod road_datum;
 mod road_en13036;
 mod road_erd;
 mod road_filters;

@@ -195,9 +195,12 @@ fn flat_road_gives_identically_zero_response() {
 }
 
 #[test]
-fn constant_lift_gives_rigid_body_lift_with_static_tyre_loads() {
+fn a_lift_ahead_gives_rigid_body_lift_with_static_tyre_loads() {
+    // The road rises by h (a 10 m ramp at 50-60 m) and stays there: long after the ramp the
+    // bus stands on it lifted rigidly by h (K⁻¹ F_k [1, 1] = rigid heave, docs/model.md), pitch
+    // back to zero, tyre loads static again.
     let h = 0.05;
-    let road = flat(h, 1000.0);
+    let road = Profile::new(vec![0.0, 50.0, 60.0, 1000.0], vec![0.0, 0.0, h, h], "lift").unwrap();
     let run = RunConfig {
         duration_s: 30.0,
         dt_s: 5e-3,
@@ -226,24 +229,38 @@ fn constant_lift_gives_rigid_body_lift_with_static_tyre_loads() {
             "axle {i}"
         );
     }
-    // The equilibrium initial state is that lift at once.
+    // The equilibrium state for a lift h is that rigid lift.
     let q = sim.model.static_deflection(&Input::new(h, h)).unwrap();
     for j in 0..6 {
         let want = if j == dof::PITCH { 0.0 } else { h };
         assert!((q[j] - want).abs() < 1e-12);
     }
-    let eq = RunConfig {
-        initial: InitialState::Equilibrium,
-        duration_s: 1.0,
-        ..run
-    };
-    let sim = simulate(&BusParams::ik301(), &road, &eq).unwrap();
-    assert!(
-        sim.response
-            .acceleration
-            .iter()
-            .all(|a| a.iter().all(|v| v.abs() < 1e-9))
-    );
+}
+
+#[test]
+fn a_road_at_a_constant_height_is_a_flat_road_from_either_initial_state() {
+    // An absolute datum is a constant a model of displacements from equilibrium cannot see:
+    // elevations are referred to the road under the rear wheel at t = 0, which is reported.
+    for initial in [InitialState::Equilibrium, InitialState::Zero] {
+        let run = RunConfig {
+            initial,
+            duration_s: 1.0,
+            ..RunConfig::default()
+        };
+        let sim = simulate(&BusParams::ik301(), &flat(583.25, 1000.0), &run).unwrap();
+        let r = &sim.response;
+        assert_eq!(r.road_reference.datum_m, 583.25);
+        assert_eq!(r.road_reference.mean_grade, 0.0);
+        for col in r.columns().iter().filter(|c| c.name != "t_s") {
+            if !(col.name.starts_with("tyre_load") || col.name.starts_with("contact_force")) {
+                assert!(
+                    col.values.iter().all(|&v| v == 0.0),
+                    "{initial}: {}",
+                    col.name
+                );
+            }
+        }
+    }
 }
 
 #[test]

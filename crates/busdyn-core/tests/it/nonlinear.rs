@@ -62,8 +62,10 @@ fn neutral_settings_match_the_linear_exact_solver_on_the_default_road() {
     let p = BusParams::ik301();
     let nl = NonlinearModel::new(&p, &Nonlinear::default()).unwrap();
     let road = road::default_road();
+    // nl_states starts from rest at zero, so the reference does too.
     let exact_run = RunConfig {
         solver: SolverConfig::of(SolverKind::Exact),
+        initial: busdyn_core::InitialState::Zero,
         ..RunConfig::default()
     };
     let exact = simulate(&p, road, &exact_run).unwrap().response;

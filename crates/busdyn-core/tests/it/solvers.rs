@@ -236,6 +236,7 @@ fn an_empty_input_reports_no_sample_and_does_not_panic() {
     let empty = busdyn_core::excitation::SampledInput {
         step_s: 1e-3,
         samples: Vec::new(),
+        reference: Default::default(),
     };
     let stats = foh
         .run(&empty, &State::zeros(), &mut |_, _| calls += 1)
@@ -250,6 +251,7 @@ fn a_one_sample_input_has_a_zero_rate_and_one_reported_state() {
     let one = busdyn_core::excitation::SampledInput {
         step_s: 1e-3,
         samples: vec![busdyn_core::model::Input::new(0.01, -0.02)],
+        reference: Default::default(),
     };
     assert_eq!(one.rate(0), busdyn_core::model::Input::zeros());
     assert_eq!(one.rate(5), busdyn_core::model::Input::zeros());
