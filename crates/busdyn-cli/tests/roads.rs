@@ -891,3 +891,47 @@ fn bad_validation_inputs_are_reported() {
     );
     assert!(!clash.exists());
 }
+
+#[test]
+fn a_measured_profile_on_an_absolute_datum_gives_the_figures_of_its_roughness() {
+    // The newcomer's case: elevations near 583 m above datum, starting at 478 m, 0.25 m
+    // spacing, a 1 % grade. With the default settings the figures must be those of the same
+    // roughness on a level road from zero (the model's linearity: a datum and a steady grade
+    // are a rigid lift and heave), and the output names the datum, start and grade.
+    let dir = tempfile::tempdir().unwrap();
+    let level = dir.path().join("level.csv");
+    let p1 = dir.path().join("p1.csv");
+    let d = default_road().resampled(0.25).unwrap();
+    let mut a = String::from("distance_m,elevation_m\n");
+    let mut b = a.clone();
+    for (x, z) in d.distance_m.iter().zip(&d.elevation_m) {
+        a.push_str(&format!("{x},{z}\n"));
+        b.push_str(&format!("{},{}\n", x + 478.0, z + 583.0 + 0.01 * x));
+    }
+    std::fs::write(&level, a).unwrap();
+    std::fs::write(&p1, b).unwrap();
+    let run = |road: &Path, json_out: &Path| {
+        let out = ok(&[
+            "simulate",
+            "--road",
+            road.to_str().unwrap(),
+            "--speed",
+            "60",
+            "--metrics-json",
+            json_out.to_str().unwrap(),
+        ]);
+        (out, json(json_out))
+    };
+    let (out, m) = run(&p1, &dir.path().join("p1.json"));
+    let (_, reference) = run(&level, &dir.path().join("level.json"));
+    assert!(out.contains("road datum:") && out.contains("583.0") && out.contains("478.000"));
+    assert!(out.contains("mean grade +1.0"), "{out}");
+    let aw = |v: &Value| v["metrics"]["comfort"]["aw"].as_f64().unwrap();
+    let dlc = |v: &Value, axle: &str| v["metrics"][axle]["dlc"].as_f64().unwrap();
+    assert!(aw(&m) < 1.0, "a_w {}", aw(&m));
+    assert!((aw(&m) / aw(&reference) - 1.0).abs() < 1e-6);
+    for axle in ["front_axle_load", "rear_axle_load"] {
+        assert!((dlc(&m, axle) / dlc(&reference, axle) - 1.0).abs() < 1e-6);
+    }
+    assert_eq!(m["warnings"], reference["warnings"]);
+}

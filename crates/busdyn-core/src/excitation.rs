@@ -61,7 +61,7 @@ impl RoadReference {
     /// One line for summaries: datum, start and mean grade (and the spacing when irregular).
     pub fn describe(&self) -> String {
         let mut s = format!(
-            "elevations referred to the road under the rear wheel at t = 0 ({:.4} m on the              profile's datum); rear wheel starts at {:.3} m, front at {:.3} m; mean grade {:+.3} %",
+            "elevations referred to the road under the rear wheel at t = 0 ({:.4} m on the profile's datum); rear wheel starts at {:.3} m, front at {:.3} m; mean grade {:+.3} %",
             self.datum_m,
             self.rear_start_m,
             self.front_start_m,
@@ -69,7 +69,7 @@ impl RoadReference {
         );
         if let Some([lo, hi]) = self.nonuniform_spacing_m {
             s.push_str(&format!(
-                "; non-uniform spacing {lo:.4}-{hi:.4} m, linearly interpolated at the wheels'                  positions"
+                "; non-uniform spacing {lo:.4}-{hi:.4} m, linearly interpolated at the wheels' positions"
             ));
         }
         s
@@ -84,7 +84,7 @@ impl RoadReference {
         let d = self.start_height_difference_m;
         if initial == crate::run::InitialState::Zero && d.abs() > self.roughness_rms_m {
             w.push(format!(
-                "zero initial state: the front wheel starts {:.4} m {} the rear (the road's                  r.m.s. over the run is {:.4} m), so the run starts with a transient the road                  does not cause; the default initial state (equilibrium) starts at rest on the                  road under the wheels",
+                "zero initial state: the front wheel starts {:.4} m {} the rear (the road's r.m.s. over the run is {:.4} m), so the run starts with a transient the road does not cause; the default initial state (equilibrium) starts at rest on the road under the wheels",
                 d.abs(),
                 if d > 0.0 { "above" } else { "below" },
                 self.roughness_rms_m
