@@ -194,7 +194,7 @@ def test_road_csv_round_trip(tmp_path: Path) -> None:
 def test_simulate_defaults_are_the_papers_nominal_run() -> None:
     run = busdyn.simulate()
     assert (run.speed_kmh, run.duration, run.dt, run.fs) == (80.0, 7.0, 0.001, 1000.0)
-    assert (run.solver, run.initial) == ("exact", "zero")
+    assert (run.solver, run.initial) == ("exact", "equilibrium")
     assert run.params == busdyn.Params.ik301()
     assert run.road_description == busdyn.DEFAULT_ROAD_LABEL
     assert run.n_samples == 7001

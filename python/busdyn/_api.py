@@ -56,7 +56,8 @@ def simulate(
     """Simulate the bus: ``params`` (IK-301 if None; a dict is a set of overrides on IK-301) on
     ``road`` (the default road if None) at ``speed_kmh`` for ``duration`` s with output step
     ``dt`` s, solver ``"exact"``, ``"rk4"`` (with ``substeps``) or ``"dopri5"`` (with ``rtol``,
-    ``atol``), initial state ``"zero"`` or ``"equilibrium"``, front wheel at ``front_start`` m
+    ``atol``), initial state ``"equilibrium"`` (default: at rest on the road under the wheels,
+    moving with its mean grade) or ``"zero"`` (the paper's), front wheel at ``front_start`` m
     (default: rear wheel on the profile's first point). Releases the GIL.
 
     ``nonlinear`` (a dict shaped like a parameter file's ``[nonlinear]`` table, see
