@@ -2,7 +2,7 @@
 //! impacts, damper force and travel per axle (core's `NonlinearSummary`).
 
 use busdyn_core::Result;
-use busdyn_core::nonlinear::NonlinearSummary;
+use busdyn_core::run::NonlinearSummary;
 
 use crate::out::Out;
 

@@ -103,7 +103,7 @@ pub fn run(a: &RecommendArgs, out: &mut Out) -> Result<()> {
     let (points, road_label) = match a.method {
         SweepMethod::Time => {
             let r = run_sweep_with(&spec, threads, control)?;
-            (busdyn_core::recommend::design_points(&r)?, road.describe())
+            (r.design_points()?, road.describe())
         }
         SweepMethod::Spectral => {
             let r = run_spectral_sweep(&spec, threads, control)?;

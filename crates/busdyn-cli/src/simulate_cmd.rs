@@ -8,7 +8,7 @@ use busdyn_core::assessment::RunMetrics;
 use busdyn_core::io::{self, csv_out, write_err};
 use busdyn_core::metrics::psd::{WelchConfig, welch};
 use busdyn_core::metrics::stats::SignalStats;
-use busdyn_core::nonlinear::NonlinearSummary;
+use busdyn_core::run::NonlinearSummary;
 use busdyn_core::run::Simulation;
 use clap::Args;
 

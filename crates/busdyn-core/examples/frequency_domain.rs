@@ -103,7 +103,7 @@ fn main() -> busdyn_core::Result<()> {
         axes: paper_axes(5)?,
     };
     let sweep = run_sweep(&spec, 2, None)?;
-    let points: Vec<DesignPoint> = busdyn_core::recommend::design_points(&sweep)?;
+    let points: Vec<DesignPoint> = sweep.design_points()?;
     let r = recommend(&points, &RecommendConfig::default())?;
     println!(
         "\nrecommendation, paper's 5 x 5 study, default road, time domain:\n{}",

@@ -36,8 +36,9 @@ pub const N_MAX_CYCLES_M: f64 = 2.83;
 /// Wheel tracks of a synthetic road: 1 (one track drives the in-plane model), or 2 correlated
 /// left and right tracks whose average does (docs/roads.md, Two tracks).
 pub const ROAD_TRACKS: u8 = 1;
-/// Distance between the two tracks of a synthetic two-track road, m (the IK-301's track width).
-pub const TRACK_WIDTH_M: f64 = crate::road::DEFAULT_BUS_TRACK_WIDTH_M;
+/// Distance between the two tracks of a synthetic two-track road, m: the track width of a
+/// two-axle intercity coach such as the IK-301 (about 2.0–2.1 m between tyre centres).
+pub const TRACK_WIDTH_M: f64 = 2.0;
 /// Order of each pass of a zero-phase Butterworth profile filter (forward and backward: the
 /// effective order is twice this and the gain at a cut-off is 0.5). ProVAL does not publish its
 /// order; 2 per pass is a gentle roll-off that leaves the band's edges recognisable.

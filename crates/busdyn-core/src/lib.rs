@@ -8,6 +8,25 @@
 //! response to an ISO 8608 road, road fit; see docs/frequency-domain.md) and [`recommend`] picks
 //! a design from evaluated design points.
 
+//!
+//! # Layers
+//!
+//! The top-level modules form layers: each uses only the modules named before it in this list,
+//! never one after it, so the data flow above is the only direction of the imports
+//! (`tests/it/layers.rs` checks every `crate::` and `super::` path of every source file
+//! against this list).
+//!
+//! 1. `error`, `defaults`, `limits`, `paper`: the error type and the numbers every layer shares.
+//! 2. `io`: file plumbing (bounded reads, atomic writes, keyed TOML/JSON, CSV tables).
+//! 3. `metrics`: ISO 2631-1 comfort, road load and statistics of sampled signals.
+//! 4. `road`: profiles, their synthesis, filters, analysis and file formats.
+//! 5. `params`, `model`, `nonlinear`: the bus and its equations of motion.
+//! 6. `excitation`, `block`, `solver`, `energy`, `run`: one run in the time domain.
+//! 7. `vehicle`: a bus with its nonlinear settings, loaded from one file.
+//! 8. `assessment`, `validation`, `freq`, `recommend`: analyses of runs and of the model.
+//! 9. `sweep`: grids of runs.
+//! 10. `assess`: road damage, roughness, fuel and CO2 from sweeps of cases.
+
 pub mod assess;
 pub mod assessment;
 pub(crate) mod block;

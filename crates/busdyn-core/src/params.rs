@@ -1,6 +1,7 @@
 //! Vehicle parameters of the 6-DoF in-plane bus model (the paper's Table 1), the built-in IK-301
 //! preset, loading from TOML/JSON with unknown-key rejection, and validation.
 
+use serde::de::{DeserializeOwned, IgnoredAny};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{BusdynError, Result};
@@ -133,16 +134,18 @@ macro_rules! param_table {
             }
         }
 
-        /// A parameter file: every key optional so a file may start from a preset.
-        #[derive(Debug, Default, Deserialize)]
+        /// A parameter file: every key optional so a file may start from a preset. Its
+        /// `nonlinear` table is read as `N` by the layer that knows it ([`crate::vehicle`]);
+        /// the linear loaders only note that it is there.
+        #[derive(Debug, Deserialize)]
         #[serde(deny_unknown_fields)]
-        pub(crate) struct ParamsFile {
+        pub(crate) struct ParamsFile<N> {
             preset: Option<String>,
-            nonlinear: Option<crate::nonlinear::Nonlinear>,
+            nonlinear: Option<N>,
             $( $field: Option<f64>, )*
         }
 
-        impl ParamsFile {
+        impl<N> ParamsFile<N> {
             /// Keys present in the file, with their values.
             fn present(&self) -> Vec<(&'static str, f64)> {
                 let mut v = Vec::new();
@@ -256,13 +259,13 @@ impl BusParams {
     /// the file leaves out, otherwise every key is required. `source` names the file in errors.
     /// A file with a `[nonlinear]` table is refused: load it with [`crate::Vehicle`].
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
-        let (p, nl) = parse_vehicle(text, source, false)?;
+        let (p, nl) = parse_params_file::<IgnoredAny>(text, source, KeyStyle::Toml)?;
         linear_only(p, nl, text, source, KeyStyle::Toml)
     }
 
     /// Parse a JSON parameter file (same keys as TOML; `"preset": "ik301"` allowed).
     pub fn from_json_str(text: &str, source: &str) -> Result<Self> {
-        let (p, nl) = parse_vehicle(text, source, true)?;
+        let (p, nl) = parse_params_file::<IgnoredAny>(text, source, KeyStyle::Json)?;
         linear_only(p, nl, text, source, KeyStyle::Json)
     }
 
@@ -313,12 +316,12 @@ impl BusParams {
         Ok(params)
     }
 
-    fn from_file(
-        file: ParamsFile,
+    fn from_file<N>(
+        file: ParamsFile<N>,
         text: &str,
         source: &str,
         style: KeyStyle,
-    ) -> Result<(Self, Option<crate::nonlinear::Nonlinear>)> {
+    ) -> Result<(Self, Option<N>)> {
         let present = file.present();
         let mut params = match &file.preset {
             Some(name) => Self::preset(name).map_err(|e| {
@@ -355,17 +358,6 @@ impl BusParams {
         params
             .validate()
             .map_err(|e| BusdynError::file(source, style.line_of_key(text, "d"), e.to_string()))?;
-        if let Some(nl) = &file.nonlinear {
-            crate::nonlinear::NonlinearModel::new_keyed(&params, nl).map_err(
-                |(susp, key, e)| {
-                    BusdynError::file(
-                        source,
-                        style.line_of_nonlinear_key(text, susp, key),
-                        e.to_string(),
-                    )
-                },
-            )?;
-        }
         Ok((params, file.nonlinear))
     }
 
@@ -411,28 +403,27 @@ fn check_one(p: &ParamInfo, v: f64) -> Result<()> {
     Err(BusdynError::invalid(name, v, allowed))
 }
 
-/// Parse a TOML (or JSON) parameter file that may hold a `[nonlinear]` table.
-pub(crate) fn parse_vehicle(
+/// Parse a TOML (or JSON) parameter file, reading its `[nonlinear]` table, if any, as `N`
+/// (checked by the caller).
+pub(crate) fn parse_params_file<N: DeserializeOwned>(
     text: &str,
     source: &str,
-    json: bool,
-) -> Result<(BusParams, Option<crate::nonlinear::Nonlinear>)> {
-    if json {
-        let file: ParamsFile = crate::io::keyed::from_json(text, source)?;
-        BusParams::from_file(file, text, source, KeyStyle::Json)
-    } else {
-        let file: ParamsFile = crate::io::keyed::from_toml(
+    style: KeyStyle,
+) -> Result<(BusParams, Option<N>)> {
+    let file: ParamsFile<N> = match style {
+        KeyStyle::Json => crate::io::keyed::from_json(text, source)?,
+        KeyStyle::Toml => crate::io::keyed::from_toml(
             text,
             source,
             " (check the spelling; `busdyn params` lists every parameter)",
-        )?;
-        BusParams::from_file(file, text, source, KeyStyle::Toml)
-    }
+        )?,
+    };
+    BusParams::from_file(file, text, source, style)
 }
 
 fn linear_only(
     p: BusParams,
-    nl: Option<crate::nonlinear::Nonlinear>,
+    nl: Option<IgnoredAny>,
     text: &str,
     source: &str,
     style: KeyStyle,
@@ -451,9 +442,12 @@ fn linear_only(
     }
 }
 
+/// The syntax of a parameter file, for finding the line of a key in it.
 #[derive(Clone, Copy)]
-enum KeyStyle {
+pub(crate) enum KeyStyle {
+    /// TOML.
     Toml,
+    /// JSON.
     Json,
 }
 
@@ -478,7 +472,7 @@ impl KeyStyle {
 
 impl KeyStyle {
     /// 1-based line of the table `[name]` (TOML) or the key `"name"` (JSON), 0 if absent.
-    fn line_of_section(self, text: &str, name: &str) -> usize {
+    pub(crate) fn line_of_section(self, text: &str, name: &str) -> usize {
         let hit = |t: &str| match self {
             KeyStyle::Toml => {
                 t.starts_with(&format!("[{name}]"))
@@ -492,60 +486,5 @@ impl KeyStyle {
         text.lines()
             .position(|l| hit(l.trim_start()))
             .map_or(0, |i| i + 1)
-    }
-
-    /// 1-based line of `key` of suspension `susp` inside the `[nonlinear]` table, in any of the
-    /// TOML spellings (`[nonlinear.front] key =`, `[nonlinear] front.key =`, dotted at the top,
-    /// inline tables); falls back to the suspension's or the table's first line.
-    fn line_of_nonlinear_key(self, text: &str, susp: &str, key: &str) -> usize {
-        let assigns = |t: &str, k: &str| {
-            t.strip_prefix(k)
-                .is_some_and(|r| r.trim_start().starts_with('='))
-        };
-        match self {
-            KeyStyle::Toml => {
-                let mut header = String::new();
-                let mut susp_line = 0;
-                for (i, line) in text.lines().enumerate() {
-                    let t = line.trim_start();
-                    if t.starts_with('[') {
-                        header = t
-                            .trim_matches(|c| c == '[' || c == ']' || c == ' ')
-                            .to_string();
-                        if header == format!("nonlinear.{susp}") && susp_line == 0 {
-                            susp_line = i + 1;
-                        }
-                        continue;
-                    }
-                    let hit = (header == format!("nonlinear.{susp}") && assigns(t, key))
-                        || (header == "nonlinear" && assigns(t, &format!("{susp}.{key}")))
-                        || (header.is_empty() && assigns(t, &format!("nonlinear.{susp}.{key}")))
-                        || (header == "nonlinear"
-                            && assigns(t, susp)
-                            && t.contains(&format!("{key} =")));
-                    if hit {
-                        return i + 1;
-                    }
-                }
-                if susp_line > 0 {
-                    susp_line
-                } else {
-                    self.line_of_section(text, "nonlinear")
-                }
-            }
-            KeyStyle::Json => {
-                let lines: Vec<&str> = text.lines().collect();
-                let find = |from: usize, k: &str| {
-                    (from..lines.len()).find(|&i| lines[i].contains(&format!("\"{k}\"")))
-                };
-                let Some(nl) = find(0, "nonlinear") else {
-                    return 0;
-                };
-                let Some(s) = find(nl, susp) else {
-                    return nl + 1;
-                };
-                find(s, key).map_or(s + 1, |i| i + 1)
-            }
-        }
     }
 }

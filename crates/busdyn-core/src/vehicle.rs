@@ -3,9 +3,9 @@
 
 use serde::Serialize;
 
-use crate::error::Result;
+use crate::error::{BusdynError, Result};
 use crate::nonlinear::Nonlinear;
-use crate::params::{BusParams, parse_vehicle};
+use crate::params::{BusParams, KeyStyle, parse_params_file};
 use crate::road::Profile;
 use crate::run::{RunConfig, Simulation, simulate_nonlinear};
 
@@ -33,7 +33,7 @@ impl Vehicle {
     /// Parse a TOML parameter file with an optional `[nonlinear]` table (unknown keys are
     /// errors with their file:line; tables and the static equilibrium are checked).
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
-        let (params, nl) = parse_vehicle(text, source, false)?;
+        let (params, nl) = parse_vehicle(text, source, KeyStyle::Toml)?;
         Ok(Self {
             params,
             nonlinear: nl.unwrap_or_default(),
@@ -42,7 +42,7 @@ impl Vehicle {
 
     /// Parse a JSON parameter file with an optional `"nonlinear"` object.
     pub fn from_json_str(text: &str, source: &str) -> Result<Self> {
-        let (params, nl) = parse_vehicle(text, source, true)?;
+        let (params, nl) = parse_vehicle(text, source, KeyStyle::Json)?;
         Ok(Self {
             params,
             nonlinear: nl.unwrap_or_default(),
@@ -103,5 +103,80 @@ impl Vehicle {
             s.push_str(&toml::to_string(&doc).unwrap_or_default());
         }
         s
+    }
+}
+
+/// Parse a TOML (or JSON) parameter file that may hold a `[nonlinear]` table, checking the
+/// table against the parameters (an error names the line of the offending key).
+fn parse_vehicle(
+    text: &str,
+    source: &str,
+    style: KeyStyle,
+) -> Result<(BusParams, Option<Nonlinear>)> {
+    let (params, nl) = parse_params_file::<Nonlinear>(text, source, style)?;
+    if let Some(nl) = &nl {
+        crate::nonlinear::NonlinearModel::new_keyed(&params, nl).map_err(|(susp, key, e)| {
+            BusdynError::file(
+                source,
+                line_of_nonlinear_key(style, text, susp, key),
+                e.to_string(),
+            )
+        })?;
+    }
+    Ok((params, nl))
+}
+
+/// 1-based line of `key` of suspension `susp` inside the `[nonlinear]` table, in any of the
+/// TOML spellings (`[nonlinear.front] key =`, `[nonlinear] front.key =`, dotted at the top,
+/// inline tables); falls back to the suspension's or the table's first line.
+fn line_of_nonlinear_key(style: KeyStyle, text: &str, susp: &str, key: &str) -> usize {
+    let assigns = |t: &str, k: &str| {
+        t.strip_prefix(k)
+            .is_some_and(|r| r.trim_start().starts_with('='))
+    };
+    match style {
+        KeyStyle::Toml => {
+            let mut header = String::new();
+            let mut susp_line = 0;
+            for (i, line) in text.lines().enumerate() {
+                let t = line.trim_start();
+                if t.starts_with('[') {
+                    header = t
+                        .trim_matches(|c| c == '[' || c == ']' || c == ' ')
+                        .to_string();
+                    if header == format!("nonlinear.{susp}") && susp_line == 0 {
+                        susp_line = i + 1;
+                    }
+                    continue;
+                }
+                let hit = (header == format!("nonlinear.{susp}") && assigns(t, key))
+                    || (header == "nonlinear" && assigns(t, &format!("{susp}.{key}")))
+                    || (header.is_empty() && assigns(t, &format!("nonlinear.{susp}.{key}")))
+                    || (header == "nonlinear"
+                        && assigns(t, susp)
+                        && t.contains(&format!("{key} =")));
+                if hit {
+                    return i + 1;
+                }
+            }
+            if susp_line > 0 {
+                susp_line
+            } else {
+                style.line_of_section(text, "nonlinear")
+            }
+        }
+        KeyStyle::Json => {
+            let lines: Vec<&str> = text.lines().collect();
+            let find = |from: usize, k: &str| {
+                (from..lines.len()).find(|&i| lines[i].contains(&format!("\"{k}\"")))
+            };
+            let Some(nl) = find(0, "nonlinear") else {
+                return 0;
+            };
+            let Some(s) = find(nl, susp) else {
+                return nl + 1;
+            };
+            find(s, key).map_or(s + 1, |i| i + 1)
+        }
     }
 }

@@ -10,9 +10,7 @@ use busdyn_core::freq::{
     RoadFitConfig, SpectralRoadOptions, fit_road as core_fit_road, frf as core_frf,
     log_frequencies, modes as core_modes, parse_targets,
 };
-use busdyn_core::recommend::{
-    RecommendConfig, RecommendRule, design_points, recommend as core_recommend,
-};
+use busdyn_core::recommend::{RecommendConfig, RecommendRule, recommend as core_recommend};
 use busdyn_core::road::{MovingAverageBandPass, RoadClass};
 use busdyn_core::sweep::{
     ColumnData, MAX_THREADS, SweepControl, SweepMethod, SweepSpec, resolve_threads,
@@ -291,7 +289,7 @@ pub fn recommend<'py>(
         Ok(match method {
             SweepMethod::Time => {
                 let r = run_sweep_with(&spec, threads, control)?;
-                (design_points(&r)?, road.describe())
+                (r.design_points()?, road.describe())
             }
             SweepMethod::Spectral => {
                 let r = run_spectral_sweep(&spec, threads, control)?;

@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use busdyn_core::io::ProfileFormat;
+use busdyn_core::road::ProfileFormat;
 use busdyn_core::road::{
     self, Bump, MovingAverageBandPass, Profile, ProfileFilter, ProfileIri, Road, RoadClass,
     RoadInfo, RoadOptions, RoadPsd,

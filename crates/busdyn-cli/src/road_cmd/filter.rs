@@ -2,8 +2,7 @@
 
 use std::path::PathBuf;
 
-use busdyn_core::io;
-use busdyn_core::road::{MAX_BUTTERWORTH_ORDER, Profile, ProfileFilter};
+use busdyn_core::road::{self, MAX_BUTTERWORTH_ORDER, Profile, ProfileFilter};
 use busdyn_core::{BusdynError, Result, defaults};
 use clap::{ArgGroup, Args};
 
@@ -110,7 +109,7 @@ pub fn run(a: &FilterArgs, out: &mut Out) -> Result<()> {
     let filter = a.filter()?;
     let p = Profile::from_path(&a.input)?;
     let q = filter.apply(&p)?;
-    let format = io::write_profile(&a.output, &q, &format!("busdyn road filter: {}", q.label()))?;
+    let format = road::write_profile(&a.output, &q, &format!("busdyn road filter: {}", q.label()))?;
     writeln!(out, "busdyn road filter: {}", filter.describe())?;
     writeln!(out, "in:  {}", p.describe())?;
     writeln!(out, "out: {}", q.describe())?;

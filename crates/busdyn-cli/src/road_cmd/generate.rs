@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use busdyn_core::io::{self, ProfileFormat};
+use busdyn_core::road::ProfileFormat;
 use busdyn_core::{BusdynError, Result, road};
 use clap::Args;
 
@@ -44,7 +44,7 @@ pub fn run(a: &GenerateArgs, out: &mut Out) -> Result<()> {
     let comment = format!("busdyn road generate: {label}");
     match &a.out {
         Some(path) => {
-            let format = io::write_profile(path, &p, &comment)?;
+            let format = busdyn_core::road::write_profile(path, &p, &comment)?;
             writeln!(
                 out,
                 "wrote {} points ({} track{}, {:.2} m) as {} to {}",

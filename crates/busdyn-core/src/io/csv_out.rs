@@ -5,8 +5,8 @@
 
 use std::io::Write;
 
+use super::table::ColumnData;
 use crate::error::{BusdynError, Result};
-use crate::sweep::ColumnData;
 
 fn csv_err(e: csv::Error) -> BusdynError {
     match e.into_kind() {

@@ -7,7 +7,6 @@ mod events;
 mod law;
 mod model;
 mod spec;
-mod summary;
 mod table;
 
 pub use events::{ContactFlags, EventCounter, NonlinearEvents};
@@ -19,5 +18,4 @@ pub use spec::{
     DamperTable, NONLINEAR_GROUPS, Nonlinear, NonlinearParamInfo, SUSPENSION_KEYS, SUSPENSIONS,
     SpringTable, SuspensionNonlinear, nonlinear_param_info, nonlinear_param_names,
 };
-pub use summary::{AxleDamperSummary, NonlinearSummary};
 pub use table::Table;

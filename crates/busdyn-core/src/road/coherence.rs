@@ -8,9 +8,8 @@
 
 use std::f64::consts::PI;
 
-/// Default distance between the wheel tracks of a bus, m: the track width of a two-axle
-/// intercity coach such as the IK-301 (about 2.0–2.1 m between tyre centres).
-pub const DEFAULT_BUS_TRACK_WIDTH_M: f64 = 2.0;
+/// Default distance between the wheel tracks of a bus, m ([`crate::defaults::TRACK_WIDTH_M`]).
+pub const DEFAULT_BUS_TRACK_WIDTH_M: f64 = crate::defaults::TRACK_WIDTH_M;
 
 /// Coherence γ(n) of two tracks `track_width_m` apart on an isotropic road of waviness `w`
 /// at spatial frequency `n` (cycles/m). 1 at n = 0; requires w > 0.

@@ -5,6 +5,7 @@
 mod butterworth;
 mod coherence;
 mod default_road;
+mod erd;
 mod features;
 mod filter;
 mod info;
@@ -12,15 +13,20 @@ mod iri;
 mod iso8608;
 mod options;
 mod profile;
+mod profile_csv;
+mod profile_file;
+mod source;
 mod spec;
 mod spectrum;
 
-pub use crate::io::erd::{profile_from_erd_str, profile_to_erd_string};
-pub use crate::io::road_csv::{profile_from_csv_str, profile_to_csv_string};
 pub use butterworth::MAX_BUTTERWORTH_ORDER;
 pub use coherence::{DEFAULT_BUS_TRACK_WIDTH_M, isotropic_coherence};
 pub use default_road::{
     DEFAULT_ROAD_CSV, DEFAULT_ROAD_LABEL, DEFAULT_ROAD_SOURCE, default_road, generate_default_road,
+};
+pub use erd::{
+    ErdChannel, ErdFile, LengthUnit, erd_from_str, profile_from_erd_str, profile_to_erd_string,
+    read_erd,
 };
 pub use features::BUMP_MAX_SPACING_FRACTION;
 pub use features::Bump;
@@ -40,5 +46,8 @@ pub use profile::{
     MAX_ABS_DISTANCE_M, MAX_ABS_ELEVATION_M, MAX_POINTS, Profile, ProfileCursor,
     UNIFORM_SPACING_TOLERANCE,
 };
+pub use profile_csv::{profile_from_csv_reader, profile_from_csv_str, profile_to_csv_string};
+pub use profile_file::{MAX_PROFILE_FILE_BYTES, ProfileFormat, profile_from_reader, write_profile};
+pub use source::RoadSource;
 pub use spec::RoadSpec;
 pub use spectrum::{ClassBand, ISO8608_FIT_BAND, Iso8608Fit, MIN_FIT_BANDS, RoadPsd, class_limits};

@@ -7,11 +7,11 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use super::{
-    Bump, Iso8608, MovingAverageBandPass, Profile, ProfileFilter, RoadClass, RoadSpec, default_road,
+    Bump, Iso8608, MovingAverageBandPass, Profile, ProfileFilter, RoadClass, RoadSource, RoadSpec,
+    default_road,
 };
 use crate::defaults;
 use crate::error::{BusdynError, Result};
-use crate::sweep::RoadSource;
 
 /// A road profile and, when it has one, the synthetic recipe that rebuilds it.
 #[derive(Debug, Clone, PartialEq)]

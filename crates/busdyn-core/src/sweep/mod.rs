@@ -6,11 +6,11 @@
 //! sweep's memory stays bounded as the grid grows.
 
 mod axis;
+mod design_points;
 mod digest;
 mod metric_table;
 mod paper_grid;
 mod replicates;
-mod road_source;
 mod spectral;
 mod streaming;
 
@@ -19,7 +19,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 use serde::Serialize;
 
-pub use crate::road::RoadSpec;
+pub use crate::io::ColumnData;
+pub use crate::road::{RoadSource, RoadSpec};
 pub use axis::{Axis, AxisValues, GROUPS, Target, ValueMode, axis_names};
 pub use digest::{ROWS_SHOWN, SweepDigest};
 pub use metric_table::{METRICS, SweptMetric, heat_maps, metric};
@@ -28,7 +29,6 @@ pub use replicates::{
     MAX_REPLICATES, MetricSummary, ReplicatePoint, ReplicateResult, replicate_seed,
     run_replicate_points, run_replicates, student_t_975,
 };
-pub use road_source::RoadSource;
 pub use spectral::{
     SPECTRAL_METRICS, SpectralCase, SpectralMetric, SpectralSweepResult, SweepMethod,
     run_spectral_sweep, run_spectral_sweep_on, spectral_road,
@@ -145,15 +145,6 @@ pub struct SweepResult {
     /// Some case of the whole grid runs the nonlinear model, so the table has the event
     /// columns (decided for the grid, so every chunk of it has the same columns).
     pub events: bool,
-}
-
-/// A column of a sweep table: numbers or text.
-#[derive(Debug, Clone, PartialEq)]
-pub enum ColumnData {
-    /// Numeric values.
-    Number(Vec<f64>),
-    /// Text values (labels, classes).
-    Text(Vec<String>),
 }
 
 impl SweepResult {

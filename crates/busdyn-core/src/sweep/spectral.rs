@@ -18,7 +18,6 @@ use crate::error::{BusdynError, Result};
 use crate::freq::spectral::{TIME_DOMAIN_ONLY_COLUMNS, TIME_DOMAIN_ONLY_NOTE};
 use crate::freq::{GridSettings, SpectralModel, SpectralResult, SpectralRoad};
 use crate::params::BusParams;
-use crate::recommend::{Coordinate, DesignPoint};
 use crate::road::RoadClass;
 
 /// One metric of a spectral sweep row.
@@ -409,47 +408,6 @@ impl SpectralSweepResult {
         }
         let idx = coords.iter().zip(&dims).fold(0, |acc, (c, d)| acc * d + c);
         self.cases.get(idx)
-    }
-
-    /// The design points for [`crate::recommend::recommend`]: coordinates, parameters, a_w,
-    /// DLC per axle, the larger axle's r.m.s. suspension travel; no CF (time domain only).
-    /// Errors for a class axis (recommend per class instead).
-    pub fn design_points(&self) -> Result<Vec<DesignPoint>> {
-        self.cases
-            .iter()
-            .map(|c| {
-                let coords = self
-                    .axes
-                    .iter()
-                    .zip(&c.coords)
-                    .map(|(a, &i)| {
-                        let value = a.numbers().map(|v| v[i]).ok_or_else(|| {
-                            BusdynError::invalid(
-                                "recommend axis",
-                                &a.name,
-                                "numeric axes (run one recommendation per road class)",
-                            )
-                        })?;
-                        Ok(Coordinate {
-                            name: a.column_name(),
-                            value,
-                        })
-                    })
-                    .collect::<Result<Vec<_>>>()?;
-                let r = &c.result;
-                Ok(DesignPoint {
-                    coords,
-                    params: c.params,
-                    aw_m_s2: r.aw_m_s2,
-                    dlc_front: r.dlc_front,
-                    dlc_rear: r.dlc_rear,
-                    cf_front: None,
-                    cf_rear: None,
-                    susp_travel_m: Some(r.susp_travel_rms_front_m.max(r.susp_travel_rms_rear_m)),
-                    comfort: Some(r.comfort),
-                })
-            })
-            .collect()
     }
 }
 

@@ -152,8 +152,8 @@ fn two_outputs_with_one_path_are_refused() {
 
 #[test]
 fn profiles_are_written_as_erd_or_csv_by_the_file_name() {
-    use busdyn_core::io::{ProfileFormat, write_profile};
     use busdyn_core::road::{Iso8608, Profile, RoadClass};
+    use busdyn_core::road::{ProfileFormat, write_profile};
     let d = tmpdir();
     let p = Iso8608::class(RoadClass::B, 100.0, 0.1, 4)
         .two_tracks(1.9)

@@ -162,7 +162,7 @@ fn papers_study_on_the_default_road_dlc_and_cf_verdict_matches_the_sweep() {
         axes: paper_axes(5).unwrap(),
     };
     let sweep = run_sweep(&spec, 2, None).unwrap();
-    let points: Vec<DesignPoint> = busdyn_core::recommend::design_points(&sweep).unwrap();
+    let points: Vec<DesignPoint> = sweep.design_points().unwrap();
     let r = recommend(&points, &RecommendConfig::default()).unwrap();
     eprintln!("{}", r.summary);
     // The verdict against the raw columns: where are DLC and CF lowest on each axle?

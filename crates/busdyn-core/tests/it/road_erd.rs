@@ -4,8 +4,8 @@
 
 use std::io::Write;
 
-use busdyn_core::io::{ProfileFormat, erd_from_str, profile_from_reader};
 use busdyn_core::road::{Iso8608, Profile, RoadClass, profile_from_erd_str, profile_to_erd_string};
+use busdyn_core::road::{ProfileFormat, erd_from_str, profile_from_reader};
 
 /// The LTPP header of a public ERD export (SPS section 06B410SF, 0.025 m, three mm channels).
 fn ltpp(npts: usize, rows: &str) -> String {

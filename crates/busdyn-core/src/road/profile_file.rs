@@ -8,7 +8,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::erd::{profile_from_erd_str, read_erd};
-use super::road_csv::{profile_from_csv_reader, profile_from_csv_str};
+use super::profile_csv::{profile_from_csv_reader, profile_from_csv_str};
 use crate::error::{BusdynError, Result};
 use crate::road::Profile;
 
@@ -120,7 +120,7 @@ impl ProfileFormat {
     /// `TITLE` (ERD needs a uniformly spaced profile).
     pub fn to_text(self, p: &Profile, comment: &str) -> Result<String> {
         match self {
-            Self::Csv => Ok(super::road_csv::profile_to_csv_string(p, comment)),
+            Self::Csv => Ok(super::profile_csv::profile_to_csv_string(p, comment)),
             Self::Erd => super::erd::profile_to_erd_string(p, comment),
         }
     }

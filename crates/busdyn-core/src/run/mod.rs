@@ -1,6 +1,8 @@
 //! One simulation run (docs/excitation.md, "Run settings"): speed, duration, output step, solver
 //! and initial state; [`simulate`] returns every time history the CLI writes and Python exposes.
 
+mod nonlinear_summary;
+
 use std::str::FromStr;
 
 use nalgebra::SVector;
@@ -18,6 +20,8 @@ use crate::nonlinear::{
 use crate::params::{BusParams, G};
 use crate::road::Profile;
 use crate::solver::{SolverConfig, SolverStats};
+
+pub use nonlinear_summary::{AxleDamperSummary, NonlinearSummary};
 
 /// Initial state of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

@@ -5,9 +5,8 @@
 
 use serde::Serialize;
 
-use crate::run::Simulation;
-
-use super::NonlinearEvents;
+use super::Simulation;
+use crate::nonlinear::NonlinearEvents;
 
 /// Extremes and r.m.s. of one axle's damper force and suspension travel over a run.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
