@@ -34,35 +34,7 @@ pub fn assess(scenario: &Scenario) -> Result<Assessment> {
     let s = scenario;
     let mut warnings = s.validate()?;
     let reference = s.reference_index()?;
-    let n = s.damage.exponent;
-    let standards = standard_loads_n(
-        s.damage.front_axle,
-        s.damage.standard_axle_kn,
-        s.damage.single_tyre_standard_kn,
-    );
-    let road = if s.cases.iter().any(|c| c.loads.is_none()) {
-        Some(s.road_profile().map_err(|e| in_road(s, e))?)
-    } else {
-        None
-    };
-    let mut loads = Vec::with_capacity(s.cases.len());
-    for (i, case) in s.cases.iter().enumerate() {
-        let p = s.case_params(i)?;
-        let l = match (&case.loads, &road) {
-            (Some(given), _) => given_loads(given, &p, standards, n),
-            (None, Some(road)) => {
-                simulated_loads(s, &p, road, standards, n, &mut warnings, &case.name)
-            }
-            // A road is built above whenever a case is simulated.
-            (None, None) => Err(BusdynError::invalid(
-                "road",
-                "none",
-                "a road for the simulated cases",
-            )),
-        }
-        .map_err(|e| s.case_error(i, e))?;
-        loads.push(l);
-    }
+    let (road, loads) = case_loads(s, &mut warnings)?;
 
     let speed_m_s = s.road.speed_kmh / 3.6;
     let iri0 = s.pavement.initial_iri_m_km;
@@ -70,24 +42,7 @@ pub fn assess(scenario: &Scenario) -> Result<Assessment> {
     let (fuel, veh, pav) = (&s.fuel, &s.vehicle, &s.pavement);
     let ref_static = loads[reference].axles.each_ref().map(|a| a.static_load_n);
     let mass_kg = veh.mass_kg.unwrap_or((ref_static[0] + ref_static[1]) / G);
-    let rolling = RollingResistance {
-        wheels: f64::from(veh.wheels),
-        wheel_diameter_m: veh.wheel_diameter_m,
-        cr1: veh.tyre_factor_cr1,
-        kcr2: veh.kcr2,
-        texture_depth_mm: pav.texture_depth_mm,
-        deflection_mm: pav.deflection_mm,
-        snow_pct: pav.snow_pct,
-        wet_pct: pav.wet_pct,
-    };
-    let cruise = Cruise {
-        drag_area_m2: veh.drag_coefficient * veh.frontal_area_m2,
-        air_density_kg_m3: veh.air_density_kg_m3,
-        drivetrain_efficiency: veh.drivetrain_efficiency,
-        bsfc_marginal_g_kwh: veh.bsfc_marginal_g_kwh,
-        engine_offset_kw: veh.engine_offset_kw,
-        auxiliary_kw: veh.auxiliary_kw,
-    };
+    let (rolling, cruise) = vehicle_models(s);
     if mass_kg <= HEAVY_VEHICLE_MIN_KG {
         warnings.push(format!(
             "{}: the coach's mass {mass_kg:.0} kg is below {HEAVY_VEHICLE_MIN_KG} kg, the lightest vehicle HDM-4's heavy-vehicle rolling resistance is for",
@@ -160,49 +115,7 @@ pub fn assess(scenario: &Scenario) -> Result<Assessment> {
         co2_per_l: fuel.density_kg_l * fuel.co2_kg_per_kg,
     };
     let points: Vec<Vec<Point>> = loads.iter().map(|l| chain.points(l)).collect();
-    let cases: Vec<CaseResult> = s
-        .cases
-        .iter()
-        .zip(loads)
-        .zip(&points)
-        .map(|((case, l), p)| {
-            let (years, total) = chain.report(p);
-            CaseResult {
-                name: case.name.clone(),
-                simulated: case.loads.is_none(),
-                self_effect: l
-                    .dissipation
-                    .as_ref()
-                    .map(|d| chain.self_effect(d, bus_g_km)),
-                axles: l.axles,
-                spatial_factors: l.spatial_factors,
-                esal_per_pass: l.esal,
-                relative_damage: l.relative_damage,
-                aw_m_s2: l.aw_m_s2,
-                years,
-                total,
-            }
-        })
-        .collect();
-    let differences = points
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| *i != reference)
-        .map(|(i, p)| {
-            let d: Vec<Point> = p
-                .iter()
-                .zip(&points[reference])
-                .map(|(c, r)| c.minus(r))
-                .collect();
-            let (years, total) = chain.report(&d);
-            Difference {
-                candidate: s.cases[i].name.clone(),
-                reference: s.cases[reference].name.clone(),
-                years,
-                total,
-            }
-        })
-        .collect();
+    let (cases, differences) = results(&chain, loads, &points, reference, bus_g_km);
     let front_axle = s
         .damage
         .front_axle
@@ -244,6 +157,123 @@ pub fn assess(scenario: &Scenario) -> Result<Assessment> {
         notes,
         warnings,
     })
+}
+
+/// Each case's axle loads, given or simulated on the scenario's road (built only when a case
+/// is simulated, and returned for the rest of the chain).
+fn case_loads(
+    s: &Scenario,
+    warnings: &mut Vec<String>,
+) -> Result<(Option<Profile>, Vec<CaseLoads>)> {
+    let n = s.damage.exponent;
+    let standards = standard_loads_n(
+        s.damage.front_axle,
+        s.damage.standard_axle_kn,
+        s.damage.single_tyre_standard_kn,
+    );
+    let road = if s.cases.iter().any(|c| c.loads.is_none()) {
+        Some(s.road_profile().map_err(|e| in_road(s, e))?)
+    } else {
+        None
+    };
+    let mut loads = Vec::with_capacity(s.cases.len());
+    for (i, case) in s.cases.iter().enumerate() {
+        let p = s.case_params(i)?;
+        let l = match (&case.loads, &road) {
+            (Some(given), _) => given_loads(given, &p, standards, n),
+            (None, Some(road)) => simulated_loads(s, &p, road, standards, n, warnings, &case.name),
+            // A road is built above whenever a case is simulated.
+            (None, None) => Err(BusdynError::invalid(
+                "road",
+                "none",
+                "a road for the simulated cases",
+            )),
+        }
+        .map_err(|e| s.case_error(i, e))?;
+        loads.push(l);
+    }
+
+    Ok((road, loads))
+}
+
+/// The coach's rolling resistance (HDM-4) and cruise model (drag, Willans engine) from the
+/// scenario's vehicle and pavement.
+fn vehicle_models(s: &Scenario) -> (RollingResistance, Cruise) {
+    let (veh, pav) = (&s.vehicle, &s.pavement);
+    let rolling = RollingResistance {
+        wheels: f64::from(veh.wheels),
+        wheel_diameter_m: veh.wheel_diameter_m,
+        cr1: veh.tyre_factor_cr1,
+        kcr2: veh.kcr2,
+        texture_depth_mm: pav.texture_depth_mm,
+        deflection_mm: pav.deflection_mm,
+        snow_pct: pav.snow_pct,
+        wet_pct: pav.wet_pct,
+    };
+    let cruise = Cruise {
+        drag_area_m2: veh.drag_coefficient * veh.frontal_area_m2,
+        air_density_kg_m3: veh.air_density_kg_m3,
+        drivetrain_efficiency: veh.drivetrain_efficiency,
+        bsfc_marginal_g_kwh: veh.bsfc_marginal_g_kwh,
+        engine_offset_kw: veh.engine_offset_kw,
+        auxiliary_kw: veh.auxiliary_kw,
+    };
+    (rolling, cruise)
+}
+
+/// Every case's figures, and every case's difference from the reference case.
+fn results(
+    chain: &Chain<'_>,
+    loads: Vec<CaseLoads>,
+    points: &[Vec<Point>],
+    reference: usize,
+    bus_g_km: f64,
+) -> (Vec<CaseResult>, Vec<Difference>) {
+    let s = chain.s;
+    let cases: Vec<CaseResult> = s
+        .cases
+        .iter()
+        .zip(loads)
+        .zip(points)
+        .map(|((case, l), p)| {
+            let (years, total) = chain.report(p);
+            CaseResult {
+                name: case.name.clone(),
+                simulated: case.loads.is_none(),
+                self_effect: l
+                    .dissipation
+                    .as_ref()
+                    .map(|d| chain.self_effect(d, bus_g_km)),
+                axles: l.axles,
+                spatial_factors: l.spatial_factors,
+                esal_per_pass: l.esal,
+                relative_damage: l.relative_damage,
+                aw_m_s2: l.aw_m_s2,
+                years,
+                total,
+            }
+        })
+        .collect();
+    let differences = points
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| *i != reference)
+        .map(|(i, p)| {
+            let d: Vec<Point> = p
+                .iter()
+                .zip(&points[reference])
+                .map(|(c, r)| c.minus(r))
+                .collect();
+            let (years, total) = chain.report(&d);
+            Difference {
+                candidate: s.cases[i].name.clone(),
+                reference: s.cases[reference].name.clone(),
+                years,
+                total,
+            }
+        })
+        .collect();
+    (cases, differences)
 }
 
 fn in_road(s: &Scenario, e: BusdynError) -> BusdynError {

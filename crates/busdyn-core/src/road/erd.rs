@@ -182,7 +182,63 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
         buf: Vec::new(),
     };
     let err = |line: usize, msg: String| BusdynError::file(source, line, msg);
+    let (nchan, npts, dx) = read_layout(&mut lines)?;
+    let Header {
+        title,
+        units,
+        names,
+        x_unit,
+        x_start,
+    } = read_header(&mut lines, nchan)?;
+    let spacing_m = dx * x_unit.metres();
+    let start_m = x_start * x_unit.metres();
+    let span = start_m.abs() + (npts - 1) as f64 * spacing_m;
+    if span > MAX_ABS_DISTANCE_M {
+        return Err(err(
+            2,
+            format!(
+                "{npts} samples at {spacing_m} m reach {span:e} m; distances are limited to \
+                 {MAX_ABS_DISTANCE_M:e} m"
+            ),
+        ));
+    }
 
+    let values = read_values(&mut lines, &units, npts)?;
+    let channels = values
+        .into_iter()
+        .enumerate()
+        .map(|(j, values_m)| ErdChannel {
+            name: names
+                .as_ref()
+                .and_then(|n| n.get(j).cloned())
+                .filter(|n| !n.is_empty()),
+            unit: units[j],
+            values_m,
+        })
+        .collect();
+    Ok(ErdFile {
+        title,
+        start_m,
+        spacing_m,
+        x_unit,
+        channels,
+    })
+}
+
+/// The ERD keyword lines up to `END` that busdyn uses.
+struct Header {
+    title: Option<String>,
+    units: Vec<LengthUnit>,
+    names: Option<Vec<String>>,
+    x_unit: LengthUnit,
+    x_start: f64,
+}
+
+/// Lines 1 and 2 of an ERD file: the `ERDFILEV` tag and the layout, as (channels, samples per
+/// channel, sample interval in the file's distance unit).
+fn read_layout<R: BufRead>(lines: &mut Lines<'_, R>) -> Result<(usize, usize, f64)> {
+    let source = lines.source;
+    let err = |line: usize, msg: String| BusdynError::file(source, line, msg);
     let first = lines.next()?.unwrap_or_default();
     let first = first.trim_start_matches('\u{feff}').trim();
     if !first.starts_with("ERDFILEV") {
@@ -263,8 +319,13 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
             ),
         ));
     }
-    let (nchan, npts) = (nchan as usize, npts as usize);
+    Ok((nchan as usize, npts as usize, dx))
+}
 
+/// The keyword lines after the layout, up to `END`; `nchan` channels need one unit each.
+fn read_header<R: BufRead>(lines: &mut Lines<'_, R>, nchan: usize) -> Result<Header> {
+    let source = lines.source;
+    let err = |line: usize, msg: String| BusdynError::file(source, line, msg);
     let mut title = None;
     let mut units: Option<(Vec<LengthUnit>, usize)> = None;
     let mut names: Option<Vec<String>> = None;
@@ -369,19 +430,25 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
             ),
         )
     })?;
-    let spacing_m = dx * x_unit.metres();
-    let start_m = x_start * x_unit.metres();
-    let span = start_m.abs() + (npts - 1) as f64 * spacing_m;
-    if span > MAX_ABS_DISTANCE_M {
-        return Err(err(
-            2,
-            format!(
-                "{npts} samples at {spacing_m} m reach {span:e} m; distances are limited to \
-                 {MAX_ABS_DISTANCE_M:e} m"
-            ),
-        ));
-    }
+    Ok(Header {
+        title,
+        units,
+        names,
+        x_unit,
+        x_start,
+    })
+}
 
+/// The numbers after `END`, sample by sample, one elevation per channel in `units`, as metres
+/// per channel; exactly `npts` samples.
+fn read_values<R: BufRead>(
+    lines: &mut Lines<'_, R>,
+    units: &[LengthUnit],
+    npts: usize,
+) -> Result<Vec<Vec<f64>>> {
+    let source = lines.source;
+    let err = |line: usize, msg: String| BusdynError::file(source, line, msg);
+    let nchan = units.len();
     let total = nchan * npts;
     let cap = npts.min(1 << 20);
     let mut values: Vec<Vec<f64>> = (0..nchan).map(|_| Vec::with_capacity(cap)).collect();
@@ -432,25 +499,7 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
             ),
         ));
     }
-    let channels = values
-        .into_iter()
-        .enumerate()
-        .map(|(j, values_m)| ErdChannel {
-            name: names
-                .as_ref()
-                .and_then(|n| n.get(j).cloned())
-                .filter(|n| !n.is_empty()),
-            unit: units[j],
-            values_m,
-        })
-        .collect();
-    Ok(ErdFile {
-        title,
-        start_m,
-        spacing_m,
-        x_unit,
-        channels,
-    })
+    Ok(values)
 }
 
 /// Write a profile as text ERD in metres: one channel (`Elev`) for a single track, two
