@@ -4,12 +4,12 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use busdyn_core::Result;
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::io::{self, csv_out, write_err};
 use busdyn_core::metrics::psd::{WelchConfig, welch};
 use busdyn_core::metrics::stats::SignalStats;
 use busdyn_core::run::NonlinearSummary;
 use busdyn_core::run::Simulation;
+use busdyn_core::run_metrics::RunMetrics;
 use clap::Args;
 
 use crate::args::{ParamsArgs, RoadArgs, RunArgs};

@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::io::{self, csv_out};
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::sweep::{
     Axis, ColumnData, PaperGrid, ROWS_SHOWN, SweepControl, SweepDigest, SweepMethod, SweepResult,
     SweepSpec, Target, heat_maps, resolve_threads, run_sweep_chunked,

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use busdyn_core::io::{self, write_err};
-use busdyn_core::validation::{
+use busdyn_core::record_comparison::{
     MeasuredQuantity, MeasuredRecord, RecordComparison, ValidationReport, onto_grid,
 };
 use busdyn_core::{Result, Simulation, simulate};

@@ -23,12 +23,11 @@
 //! 5. `params`, `model`, `nonlinear`: the bus and its equations of motion.
 //! 6. `excitation`, `block`, `solver`, `energy`, `run`: one run in the time domain.
 //! 7. `vehicle`: a bus with its nonlinear settings, loaded from one file.
-//! 8. `assessment`, `validation`, `freq`, `recommend`: analyses of runs and of the model.
+//! 8. `run_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs and of the model.
 //! 9. `sweep`: grids of runs.
 //! 10. `assess`: road damage, roughness, fuel and CO2 from sweeps of cases.
 
 pub mod assess;
-pub mod assessment;
 pub(crate) mod block;
 pub mod defaults;
 pub mod energy;
@@ -43,11 +42,12 @@ pub mod nonlinear;
 pub mod paper;
 pub mod params;
 pub mod recommend;
+pub mod record_comparison;
 pub mod road;
 pub mod run;
+pub mod run_metrics;
 pub mod solver;
 pub mod sweep;
-pub mod validation;
 pub mod vehicle;
 
 pub use error::{BusdynError, Result};

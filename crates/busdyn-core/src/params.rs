@@ -5,6 +5,7 @@ use serde::de::{DeserializeOwned, IgnoredAny};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{BusdynError, Result};
+use crate::io::key_lines::KeyStyle;
 
 /// Gravitational acceleration used for static loads and the seat contact force, m/s².
 /// 9.81, the value behind the static loads of docs/model.md, "Static tyre loads".
@@ -439,52 +440,5 @@ fn linear_only(
              sweep with nonlinear=...; in Rust, Vehicle::from_path): give a file without the \
              table here",
         )),
-    }
-}
-
-/// The syntax of a parameter file, for finding the line of a key in it.
-#[derive(Clone, Copy)]
-pub(crate) enum KeyStyle {
-    /// TOML.
-    Toml,
-    /// JSON.
-    Json,
-}
-
-impl KeyStyle {
-    /// 1-based line where `key` is assigned, 0 if it cannot be found.
-    fn line_of_key(self, text: &str, key: &str) -> usize {
-        for (i, line) in text.lines().enumerate() {
-            let t = line.trim_start();
-            let hit = match self {
-                KeyStyle::Toml => t
-                    .strip_prefix(key)
-                    .is_some_and(|rest| rest.trim_start().starts_with('=')),
-                KeyStyle::Json => t.contains(&format!("\"{key}\"")),
-            };
-            if hit {
-                return i + 1;
-            }
-        }
-        0
-    }
-}
-
-impl KeyStyle {
-    /// 1-based line of the table `[name]` (TOML) or the key `"name"` (JSON), 0 if absent.
-    pub(crate) fn line_of_section(self, text: &str, name: &str) -> usize {
-        let hit = |t: &str| match self {
-            KeyStyle::Toml => {
-                t.starts_with(&format!("[{name}]"))
-                    || t.starts_with(&format!("[{name}."))
-                    || t.starts_with(&format!("{name}."))
-                    || t.starts_with(&format!("{name} "))
-                    || t.starts_with(&format!("{name}="))
-            }
-            KeyStyle::Json => t.contains(&format!("\"{name}\"")),
-        };
-        text.lines()
-            .position(|l| hit(l.trim_start()))
-            .map_or(0, |i| i + 1)
     }
 }

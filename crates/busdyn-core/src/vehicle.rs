@@ -4,8 +4,9 @@
 use serde::Serialize;
 
 use crate::error::{BusdynError, Result};
+use crate::io::key_lines::KeyStyle;
 use crate::nonlinear::Nonlinear;
-use crate::params::{BusParams, KeyStyle, parse_params_file};
+use crate::params::{BusParams, parse_params_file};
 use crate::road::Profile;
 use crate::run::{RunConfig, Simulation, simulate_nonlinear};
 

@@ -92,7 +92,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(validate::validate, m)?)?;
     m.add(
         "MEASURED_QUANTITIES",
-        busdyn_core::validation::MeasuredQuantity::NAMES.to_vec(),
+        busdyn_core::record_comparison::MeasuredQuantity::NAMES.to_vec(),
     )?;
     m.add(
         "FILTER_KINDS",

@@ -4,10 +4,10 @@
 
 use std::sync::OnceLock;
 
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::model::NQ;
 use busdyn_core::run::NonlinearSummary;
 use busdyn_core::run::{InitialState, Integrated, Simulation};
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::solver::{SolverConfig, SolverKind};
 use busdyn_core::{RunConfig, integrate};
 use numpy::ndarray::Array2;

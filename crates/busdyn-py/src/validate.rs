@@ -3,8 +3,8 @@
 
 use std::path::PathBuf;
 
+use busdyn_core::record_comparison::{MeasuredQuantity, MeasuredRecord, ValidationReport};
 use busdyn_core::simulate as core_simulate;
-use busdyn_core::validation::{MeasuredQuantity, MeasuredRecord, ValidationReport};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyMapping};
 

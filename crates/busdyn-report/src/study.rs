@@ -6,12 +6,12 @@
 use std::fmt::Write;
 
 use busdyn_core::assess::{Range, Scenario, assess};
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::freq::{SpectralRoad, evaluate, modes};
 use busdyn_core::metrics::stats::SignalStats;
 use busdyn_core::params::PARAMS;
 use busdyn_core::road::Road;
 use busdyn_core::road::RoadInfo;
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::sweep::{Axis, PaperGrid, SweepControl, SweepSpec, heat_maps, run_sweep_with};
 use busdyn_core::{BusParams, Result, RunConfig, paper, simulate};
 

@@ -11,13 +11,13 @@ use super::esal::{esal_per_pass, load_equivalency, repeatable_esal_from_historie
 use super::report::{EsalPerPass, RelativeDamage};
 use super::scenario::{GivenLoads, Scenario};
 use super::scenario_checks::TYPICAL_DLC_MAX;
-use crate::assessment::RunMetrics;
 use crate::error::{BusdynError, Result};
 use crate::metrics::road_load::spatial_damage_percentile;
 use crate::model::static_loads;
 use crate::params::BusParams;
 use crate::road::Profile;
 use crate::run::{InitialState, RunConfig, simulate};
+use crate::run_metrics::RunMetrics;
 
 /// What the chain needs of one case's loads.
 pub(super) struct CaseLoads {

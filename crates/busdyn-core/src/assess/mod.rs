@@ -24,7 +24,6 @@ pub mod dissipation;
 pub mod esal;
 mod evaluate;
 pub mod fuel_sensitivity;
-mod key_lines;
 pub mod report;
 pub mod rolling_resistance;
 pub mod roughness;

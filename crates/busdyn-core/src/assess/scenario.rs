@@ -15,9 +15,9 @@ use super::esal::{FrontAxle, SINGLE_TYRE_STANDARD_KN, STANDARD_AXLE_KN};
 use super::fuel_sensitivity::{
     MIRAVEC_ELASTICITY_LOW, PASSENGER_CAR_PCT_PER_IRI, UNCERTAINTY_BAND_PCT,
 };
-use super::key_lines::KeyLines;
 use super::roughness::HDM3_ENVIRONMENT_M;
 use crate::error::{BusdynError, Result};
+use crate::io::key_lines::KeyLines;
 use crate::io::read_text;
 use crate::params::{BusParams, PRESETS, param_info};
 use crate::road::{Iso8608, Profile, RoadClass, default_road, profile_from_csv_str};

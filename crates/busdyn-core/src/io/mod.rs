@@ -7,6 +7,7 @@
 pub mod csv_out;
 pub(crate) mod csv_table;
 pub mod files;
+pub(crate) mod key_lines;
 pub mod keyed;
 pub mod signal;
 mod table;

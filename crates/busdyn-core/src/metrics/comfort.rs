@@ -13,7 +13,7 @@ use super::comfort_label::{self, ComfortLabel};
 use super::freq_domain;
 use super::stats;
 use super::weighting::Weighting;
-use super::{reduce, validate};
+use super::{input_checks, reduce};
 use crate::error::{BusdynError, Result};
 
 /// Integration time of the running r.m.s. that ISO 2631-1 recommends for MTVV ("slow"), s.
@@ -30,15 +30,15 @@ pub const EVDV_FACTOR: f64 = 1.4;
 /// Weighted r.m.s. a_w = √(mean a_w(t)²) (ISO 2631-1 Eq. 1), in the signal's unit.
 /// Errors for an empty or non-finite signal.
 pub fn weighted_rms(aw: &[f64]) -> Result<f64> {
-    validate::signal("weighted r.m.s.", aw, 1, "one value at least")?;
+    input_checks::signal("weighted r.m.s.", aw, 1, "one value at least")?;
     stats::rms(aw)
 }
 
 /// Number of samples in a running-r.m.s. window of `tau_s` seconds at `fs_hz`: round(τ·fs).
 /// Errors if τ or fs is not positive and finite, or the window would hold no sample.
 pub fn window_samples(fs_hz: f64, tau_s: f64) -> Result<usize> {
-    validate::sample_rate("running r.m.s.", fs_hz)?;
-    validate::positive("running r.m.s. integration time tau_s", tau_s, " s")?;
+    input_checks::sample_rate("running r.m.s.", fs_hz)?;
+    input_checks::positive("running r.m.s. integration time tau_s", tau_s, " s")?;
     let n = (tau_s * fs_hz).round();
     if n < 1.0 {
         return Err(BusdynError::invalid(
@@ -80,7 +80,7 @@ fn running_ms_linear(aw: &[f64], n: usize, mut emit: impl FnMut(f64)) {
 /// starts at rest), so the first τ of the output under-reads; the output has one value per
 /// input sample. Errors for an empty or non-finite signal, or a bad fs or τ.
 pub fn running_rms_linear(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<Vec<f64>> {
-    validate::signal("linear running r.m.s.", aw, 1, "one value at least")?;
+    input_checks::signal("linear running r.m.s.", aw, 1, "one value at least")?;
     let n = window_samples(fs_hz, tau_s)?;
     let mut out = Vec::with_capacity(aw.len());
     running_ms_linear(aw, n, |ms| out.push(ms.sqrt()));
@@ -96,7 +96,7 @@ pub fn running_rms_linear(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<Vec<f64>
 /// output ripples at twice its frequency, so its maximum exceeds a_w. Errors as
 /// [`running_rms_linear`].
 pub fn running_rms_exponential(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<Vec<f64>> {
-    validate::signal("exponential running r.m.s.", aw, 1, "one value at least")?;
+    input_checks::signal("exponential running r.m.s.", aw, 1, "one value at least")?;
     let alpha = exp_alpha(fs_hz, tau_s)?;
     let mut m = 0.0;
     Ok(aw
@@ -109,14 +109,14 @@ pub fn running_rms_exponential(aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<Vec
 }
 
 fn exp_alpha(fs_hz: f64, tau_s: f64) -> Result<f64> {
-    validate::sample_rate("exponential running r.m.s.", fs_hz)?;
-    validate::positive("running r.m.s. integration time tau_s", tau_s, " s")?;
+    input_checks::sample_rate("exponential running r.m.s.", fs_hz)?;
+    input_checks::positive("running r.m.s. integration time tau_s", tau_s, " s")?;
     Ok(-(-1.0 / (tau_s * fs_hz)).exp_m1())
 }
 
 fn check_mtvv(what: &str, aw: &[f64], fs_hz: f64, tau_s: f64) -> Result<usize> {
     let n = window_samples(fs_hz, tau_s)?;
-    validate::signal(
+    input_checks::signal(
         what,
         aw,
         n,
@@ -189,8 +189,8 @@ impl ExpRunningMs {
 /// m/s^1.75 for a_w in m/s². Not divided by T (that would be the r.m.q.).
 /// Errors for an empty or non-finite signal or fs ≤ 0.
 pub fn vdv(aw: &[f64], fs_hz: f64) -> Result<f64> {
-    validate::sample_rate("VDV", fs_hz)?;
-    validate::signal("VDV", aw, 1, "one value at least")?;
+    input_checks::sample_rate("VDV", fs_hz)?;
+    input_checks::signal("VDV", aw, 1, "one value at least")?;
     Ok(vdv_checked(aw, fs_hz))
 }
 
@@ -318,10 +318,10 @@ impl ComfortMetrics {
     /// [`Weighting::min_sample_rate_hz`].
     pub fn compute(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<Self> {
         let what = format!("{w} comfort metrics");
-        validate::sample_rate(&what, fs_hz)?;
+        input_checks::sample_rate(&what, fs_hz)?;
         let tau_s = DEFAULT_TAU_S;
         let n_tau = window_samples(fs_hz, tau_s)?;
-        validate::signal(
+        input_checks::signal(
             &what,
             signal,
             n_tau.max(2),
@@ -345,7 +345,7 @@ impl ComfortMetrics {
         });
         // Both records are checked once here; the figures below read them unchecked.
         if !finite {
-            validate::finite(&format!("{what} (weighted signal)"), &weighted)?;
+            input_checks::finite(&format!("{what} (weighted signal)"), &weighted)?;
         }
 
         let duration_s = n as f64 / fs_hz;

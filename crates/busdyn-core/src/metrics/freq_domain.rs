@@ -9,7 +9,7 @@ use std::rc::Rc;
 use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 
-use super::validate;
+use super::input_checks;
 use super::weighting::Weighting;
 use crate::error::{BusdynError, Result};
 
@@ -105,8 +105,8 @@ pub fn weight_freq(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<Vec<f64>>
 }
 
 fn check(what: &str, signal: &[f64], fs_hz: f64) -> Result<()> {
-    validate::sample_rate(what, fs_hz)?;
-    validate::signal(what, signal, 2, "two samples make the shortest spectrum")
+    input_checks::sample_rate(what, fs_hz)?;
+    input_checks::signal(what, signal, 2, "two samples make the shortest spectrum")
 }
 
 fn forward(what: &str, signal: &[f64]) -> Result<Vec<Complex<f64>>> {

@@ -22,8 +22,8 @@ pub mod sos;
 pub mod stats;
 pub mod weighting;
 
+mod input_checks;
 mod reduce;
-mod validate;
 
 pub use comfort::ComfortMetrics;
 pub use comfort_label::ComfortLabel;

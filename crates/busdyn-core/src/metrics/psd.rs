@@ -14,7 +14,7 @@ use realfft::RealFftPlanner;
 use serde::{Deserialize, Serialize};
 
 use super::freq_domain::one_sided_factor;
-use super::validate;
+use super::input_checks;
 use super::weighting::Weighting;
 use crate::error::{BusdynError, Result};
 
@@ -262,8 +262,8 @@ impl Psd {
 /// ```
 pub fn welch(x: &[f64], fs_hz: f64, cfg: &WelchConfig) -> Result<Psd> {
     let what = "Welch PSD";
-    validate::sample_rate(what, fs_hz)?;
-    validate::signal(what, x, 2, "two samples make the shortest segment")?;
+    input_checks::sample_rate(what, fs_hz)?;
+    input_checks::signal(what, x, 2, "two samples make the shortest segment")?;
     cfg.validate(x.len())?;
     let (l, nfft) = (cfg.segment_len, cfg.nfft);
     let hop = l - cfg.overlap;

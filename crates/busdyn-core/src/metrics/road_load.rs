@@ -6,7 +6,7 @@
 use serde::Serialize;
 
 use super::stats::{self, SignalStats};
-use super::{reduce, validate};
+use super::{input_checks, reduce};
 use crate::error::{BusdynError, Result};
 
 /// Road-load figures of one axle (loads in N, everything else dimensionless).
@@ -39,11 +39,11 @@ pub struct AxleLoadMetrics {
 }
 
 fn check_static(name: &str, z_st: f64) -> Result<()> {
-    validate::positive(name, z_st, " N")
+    input_checks::positive(name, z_st, " N")
 }
 
 fn check_exponent(n: f64) -> Result<()> {
-    validate::positive("damage exponent n", n, "")
+    input_checks::positive("damage exponent n", n, "")
 }
 
 /// Z^n for a load, with negative loads clipped to zero.
@@ -69,7 +69,7 @@ impl AxleLoadMetrics {
     pub fn compute(load_n: &[f64], static_load_n: f64, n: f64) -> Result<Self> {
         check_static("static load static_load_n", static_load_n)?;
         check_exponent(n)?;
-        validate::signal("axle load metrics", load_n, 1, "one load value at least")?;
+        input_checks::signal("axle load metrics", load_n, 1, "one load value at least")?;
         let s = SignalStats::of_checked(load_n);
         let dlc = s.std / static_load_n;
         let power_sum = reduce::sum_by(load_n, |z| clipped_pow(z / static_load_n, n));
@@ -179,7 +179,7 @@ pub fn spatial_damage_percentile(
     check_static("front static load front_static_n", front_static_n)?;
     check_static("rear static load rear_static_n", rear_static_n)?;
     check_exponent(n)?;
-    validate::positive("time step dt_s", dt_s, " s")?;
+    input_checks::positive("time step dt_s", dt_s, " s")?;
     if !(delay_s.is_finite() && delay_s >= 0.0) {
         return Err(BusdynError::invalid(
             "front-to-rear delay delay_s",
@@ -187,13 +187,13 @@ pub fn spatial_damage_percentile(
             "a finite value ≥ 0 s (wheelbase / speed)",
         ));
     }
-    validate::signal(
+    input_checks::signal(
         &format!("{what} (front axle)"),
         front_n,
         1,
         "one load value at least",
     )?;
-    validate::signal(
+    input_checks::signal(
         &format!("{what} (rear axle)"),
         rear_n,
         1,

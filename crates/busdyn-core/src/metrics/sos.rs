@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 use realfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
 
-use super::validate;
+use super::input_checks;
 use crate::error::{BusdynError, Result};
 
 /// One second-order section
@@ -176,7 +176,7 @@ impl SosFilter {
     /// A filter from its sections, applied in the order given. Errors if `fs_hz` is not a
     /// positive finite number, a coefficient is not finite or a section is unstable.
     pub fn new(fs_hz: f64, sections: Vec<Biquad>) -> Result<Self> {
-        validate::sample_rate("SOS filter", fs_hz)?;
+        input_checks::sample_rate("SOS filter", fs_hz)?;
         for (i, s) in sections.iter().enumerate() {
             if s.b.iter().chain(&s.a).any(|c| !c.is_finite()) {
                 return Err(BusdynError::signal(

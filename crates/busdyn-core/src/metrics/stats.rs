@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use super::{reduce, validate};
+use super::{input_checks, reduce};
 use crate::error::{BusdynError, Result};
 
 /// The statistics the paper's Table 3 reports for a time history, in the signal's own unit
@@ -27,7 +27,7 @@ pub struct SignalStats {
 impl SignalStats {
     /// Statistics of `x`. Errors if `x` is empty or holds a non-finite sample (index reported).
     pub fn of(x: &[f64]) -> Result<Self> {
-        validate::signal("signal statistics", x, 1, "one value at least")?;
+        input_checks::signal("signal statistics", x, 1, "one value at least")?;
         Ok(Self::of_checked(x))
     }
 
@@ -76,7 +76,7 @@ impl SignalStats {
 
 /// Root mean square √(Σx²/N) of `x`. Errors if `x` is empty or holds a non-finite sample.
 pub fn rms(x: &[f64]) -> Result<f64> {
-    validate::signal("r.m.s.", x, 1, "one value at least")?;
+    input_checks::signal("r.m.s.", x, 1, "one value at least")?;
     Ok(rms_checked(x))
 }
 
@@ -95,7 +95,7 @@ pub(crate) fn rms_of_sum(sum_squares: f64, n: usize) -> f64 {
 /// interpolated between its two neighbours. Errors for an empty `x`, a non-finite value or a
 /// `q` outside 0–100. Runs in O(N) (selection, not a full sort).
 pub fn percentile(x: &[f64], q: f64) -> Result<f64> {
-    validate::signal("percentile", x, 1, "one value at least")?;
+    input_checks::signal("percentile", x, 1, "one value at least")?;
     if !(0.0..=100.0).contains(&q) {
         return Err(BusdynError::invalid("percentile q", q, "0 to 100"));
     }

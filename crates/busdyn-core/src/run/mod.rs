@@ -584,7 +584,7 @@ impl Simulation {
 /// The paper's nominal run — IK-301 on the default road at 80 km/h for 7 s, 1 kHz output:
 ///
 /// ```
-/// use busdyn_core::assessment::RunMetrics;
+/// use busdyn_core::run_metrics::RunMetrics;
 /// use busdyn_core::{BusParams, RunConfig, road, simulate};
 ///
 /// let sim = simulate(&BusParams::ik301(), road::default_road(), &RunConfig::default())?;

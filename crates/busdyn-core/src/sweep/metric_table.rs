@@ -2,8 +2,8 @@
 //! plots, and how to read the value from a case's [`RunMetrics`]. The CSV writer, the printed
 //! tables, the heat maps and Python's dict of columns all read this table.
 
-use crate::assessment::RunMetrics;
 use crate::metrics::comfort::ComfortMetrics;
+use crate::run_metrics::RunMetrics;
 
 /// One metric of a sweep row.
 #[derive(Debug, Clone, Copy)]

@@ -34,7 +34,6 @@ pub use spectral::{
     run_spectral_sweep, run_spectral_sweep_on, spectral_road,
 };
 
-use crate::assessment::{RunExtras, RunMetrics};
 use crate::energy::EnergyMeter;
 use crate::error::{BusdynError, Result};
 use crate::excitation::SampledInput;
@@ -43,6 +42,7 @@ use crate::nonlinear::{EventCounter, Nonlinear, NonlinearEvents, NonlinearModel,
 use crate::params::BusParams;
 use crate::road::{Profile, RoadClass};
 use crate::run::RunConfig;
+use crate::run_metrics::{RunExtras, RunMetrics};
 
 pub use crate::defaults::MAX_THREADS;
 

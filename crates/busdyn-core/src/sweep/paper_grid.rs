@@ -3,8 +3,8 @@
 //! Tables 4, 6, 7), with the published values beside them when the grid is the paper's.
 
 use super::{Axis, SweepResult, ValueMode};
-use crate::assessment::RunMetrics;
 use crate::paper;
+use crate::run_metrics::RunMetrics;
 
 /// A sweep whose axes are stiffness then damping in per cent (the paper's study, any
 /// resolution).

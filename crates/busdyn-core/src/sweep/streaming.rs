@@ -11,13 +11,13 @@
 
 use std::cell::RefCell;
 
-use crate::assessment::{RunExtras, RunMetrics};
 use crate::block::{BLOCK, SampleBlock};
 use crate::energy::EnergyMeter;
 use crate::error::Result;
 use crate::excitation::SampledInput;
 use crate::model::{AccelerationMap, Model, NX, State, TyreLoadMap, dof};
 use crate::run::RunConfig;
+use crate::run_metrics::{RunExtras, RunMetrics};
 use crate::solver::{FohDiscretisation, SampleSink, SolverKind};
 
 /// The histories a case's metrics read and the block in flight, reused across the cases a

@@ -5,11 +5,11 @@
 //! bandwidth B_e and length T (chi-square with 2 B_e T degrees of freedom; Bendat & Piersol,
 //! Random Data, §8.2), reduced by √(seeds) for the mean over seeds.
 
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::freq::spectral::{SpectralModel, TIME_DOMAIN_ONLY_COLUMNS};
 use busdyn_core::freq::{GridSettings, SpectralRoad, evaluate};
 use busdyn_core::road::{Iso8608, MovingAverageBandPass, RoadClass, RoadSpec};
 use busdyn_core::run::InitialState;
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::sweep::{
     Axis, ColumnData, RoadSource, SweepControl, SweepSpec, run_spectral_sweep, run_sweep,
 };

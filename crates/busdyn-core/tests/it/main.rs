@@ -1,7 +1,6 @@
 //! The integration tests of busdyn-core in one test binary (one link step for CI).
 
 mod assess;
-mod assessment;
 mod common;
 mod energy;
 mod freq_fit;
@@ -22,6 +21,7 @@ mod nonlinear;
 mod nonlinear_params;
 mod params;
 mod recommend;
+mod record_comparison;
 mod road;
 mod road_en13036;
 mod road_erd;
@@ -30,8 +30,8 @@ mod road_iri;
 mod road_options;
 mod road_psd;
 mod road_tracks;
+mod run_metrics;
 mod solvers;
 mod source_scan;
 mod sweep;
 mod sweep_scale;
-mod validation;

@@ -3,9 +3,9 @@
 //! tyre pull the road leaves the unilateral tyre's load non-negative, and the solvers converge
 //! (step halving, tolerance study) across contact and stop transitions.
 
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::model::{Model, NQ, State, dof};
 use busdyn_core::nonlinear::{Nonlinear, NonlinearModel};
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::solver::{SolverConfig, SolverKind};
 use busdyn_core::{BusParams, RunConfig, road, simulate, simulate_nonlinear};
 use nalgebra::SVector;

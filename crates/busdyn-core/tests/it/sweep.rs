@@ -1,7 +1,7 @@
 //! Sweeps: the same numbers on any thread count, each case equal to a single `simulate` of
 //! its parameters, grid order, and clear errors for bad axes.
 
-use busdyn_core::assessment::RunMetrics;
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::sweep::{Axis, RoadSource, SweepSpec, paper_axes, run_sweep};
 use busdyn_core::{BusParams, RunConfig, road, simulate};
 

@@ -1,8 +1,8 @@
 //! Sweeps at scale: the streamed case metrics equal a full simulation's, and Monte Carlo
 //! replicates over road realisations (seeds, determinism, refusals, interval coverage).
 
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::road::{RoadClass, RoadSpec};
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::solver::SolverKind;
 use busdyn_core::sweep::{
     Axis, RoadSource, SweepControl, SweepSpec, replicate_seed, run_replicates, run_sweep,

@@ -19,8 +19,8 @@ use std::str::FromStr;
 use realfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
 
+use super::input_checks;
 use super::sos::SosFilter;
-use super::validate;
 use crate::error::{BusdynError, Result};
 
 /// Quality factor of both band-limiting Butterworth stages, 1/√2 exactly (ISO 8041-1 NOTE 1).
@@ -302,7 +302,7 @@ impl Weighting {
     /// # Ok::<(), busdyn_core::BusdynError>(())
     /// ```
     pub fn design(self, fs_hz: f64) -> Result<SosFilter> {
-        validate::sample_rate(&format!("{self} weighting"), fs_hz)?;
+        input_checks::sample_rate(&format!("{self} weighting"), fs_hz)?;
         let min = self.min_sample_rate_hz();
         if fs_hz < min {
             return Err(BusdynError::signal(
@@ -370,7 +370,7 @@ impl FromStr for Weighting {
 /// Errors for an empty or non-finite signal and for a sample rate the weighting cannot use.
 pub fn weight(signal: &[f64], fs_hz: f64, w: Weighting) -> Result<Vec<f64>> {
     let what = format!("{w} weighting");
-    validate::signal(&what, signal, 1, "a signal to weight")?;
+    input_checks::signal(&what, signal, 1, "a signal to weight")?;
     let filter = w.design(fs_hz)?;
     let mean = super::reduce::sum(signal) / signal.len() as f64;
     Ok(filter.apply_with_history(signal, mean))

@@ -1,11 +1,12 @@
 //! Where each key of a TOML document is written, so that a value rejected after parsing can be
 //! reported at its file line. Keys are dotted paths with 0-based indices for arrays of tables:
-//! `traffic.bus_passes_per_lane_per_day`, `cases[1].scale.damping`.
+//! `traffic.bus_passes_per_lane_per_day`, `cases[1].scale.damping`. [`KeyStyle`] finds a key
+//! of a flat parameter file, TOML or JSON, by a line scan.
 
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
-use crate::io::line_of;
+use super::line_of;
 
 /// The 1-based line of every key path of a document.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -63,5 +64,52 @@ fn visit(text: &str, value: &Spanned<DeValue<'_>>, path: &str, out: &mut Vec<(St
             }
         }
         _ => {}
+    }
+}
+
+/// The syntax of a parameter file, for finding the line of a key in it.
+#[derive(Clone, Copy)]
+pub(crate) enum KeyStyle {
+    /// TOML.
+    Toml,
+    /// JSON.
+    Json,
+}
+
+impl KeyStyle {
+    /// 1-based line where `key` is assigned, 0 if it cannot be found.
+    pub(crate) fn line_of_key(self, text: &str, key: &str) -> usize {
+        for (i, line) in text.lines().enumerate() {
+            let t = line.trim_start();
+            let hit = match self {
+                KeyStyle::Toml => t
+                    .strip_prefix(key)
+                    .is_some_and(|rest| rest.trim_start().starts_with('=')),
+                KeyStyle::Json => t.contains(&format!("\"{key}\"")),
+            };
+            if hit {
+                return i + 1;
+            }
+        }
+        0
+    }
+}
+
+impl KeyStyle {
+    /// 1-based line of the table `[name]` (TOML) or the key `"name"` (JSON), 0 if absent.
+    pub(crate) fn line_of_section(self, text: &str, name: &str) -> usize {
+        let hit = |t: &str| match self {
+            KeyStyle::Toml => {
+                t.starts_with(&format!("[{name}]"))
+                    || t.starts_with(&format!("[{name}."))
+                    || t.starts_with(&format!("{name}."))
+                    || t.starts_with(&format!("{name} "))
+                    || t.starts_with(&format!("{name}="))
+            }
+            KeyStyle::Json => t.contains(&format!("\"{name}\"")),
+        };
+        text.lines()
+            .position(|l| hit(l.trim_start()))
+            .map_or(0, |i| i + 1)
     }
 }

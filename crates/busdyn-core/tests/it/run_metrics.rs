@@ -2,9 +2,9 @@
 //! 2631-1 filter against the exact frequency-domain |W|² (Parseval) on the simulated driver
 //! acceleration, DLC/CF recomputed by hand from the tyre loads, and the paper's label rule.
 
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::metrics::psd::{WelchConfig, welch};
 use busdyn_core::metrics::weighting::Weighting;
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::{BusParams, RunConfig, road, simulate};
 
 fn nominal() -> (busdyn_core::Simulation, RunMetrics) {

@@ -6,8 +6,8 @@
 use std::f64::consts::PI;
 
 use busdyn_core::io::read_column;
+use busdyn_core::record_comparison::{MeasuredQuantity, MeasuredRecord, compare, onto_grid};
 use busdyn_core::road::default_road;
-use busdyn_core::validation::{MeasuredQuantity, MeasuredRecord, compare, onto_grid};
 use busdyn_core::{BusParams, RunConfig, simulate};
 
 /// CSV text as `busdyn simulate --out` writes it: every column, values in `{:e}`.
@@ -192,7 +192,7 @@ fn short_and_bad_records_are_refused() {
 
 #[test]
 fn records_are_read_from_csv_with_their_sample_rate_and_reported_with_the_run() {
-    use busdyn_core::validation::{RESAMPLING, ValidationReport};
+    use busdyn_core::record_comparison::{RESAMPLING, ValidationReport};
     let sim = run();
     let d = tempfile::tempdir().unwrap();
     let path = d.path().join("sim.csv");
