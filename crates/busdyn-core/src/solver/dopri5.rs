@@ -1,7 +1,7 @@
-use super::{Dynamics, Integrator, SolverStats};
+use super::{Dynamics, DynamicsIntegrator, SolverStats};
 use crate::error::{BusdynError, Result};
 use crate::excitation::SampledInput;
-use crate::model::{Input, Model, NX, State};
+use crate::model::{Input, NX, State};
 
 /// Dormand–Prince 5(4) with adaptive steps and error control `rtol`/`atol` (as MATLAB's ode45).
 ///
@@ -97,21 +97,8 @@ fn locate_switch<D: Dynamics + ?Sized>(
     (lo, hi)
 }
 
-impl Integrator for Dopri5 {
-    fn integrate(
-        &self,
-        model: &Model,
-        input: &SampledInput,
-        x0: &State,
-        out: &mut dyn FnMut(usize, &State),
-    ) -> Result<SolverStats> {
-        self.run(model, input, x0, out)
-    }
-}
-
-impl Dopri5 {
-    /// Integrate any [`Dynamics`] (linear or nonlinear) over `input`, as [`Integrator::integrate`].
-    pub fn run<D: Dynamics + ?Sized>(
+impl DynamicsIntegrator for Dopri5 {
+    fn run<D: Dynamics + ?Sized>(
         &self,
         model: &D,
         input: &SampledInput,

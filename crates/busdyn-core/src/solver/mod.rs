@@ -90,6 +90,31 @@ pub trait Integrator {
     ) -> Result<SolverStats>;
 }
 
+/// An integrator of any [`Dynamics`], linear or nonlinear (rk4, dopri5). Its
+/// [`Integrator`] on the linear model is the one blanket wrapper below.
+pub trait DynamicsIntegrator {
+    /// Integrate `model` from `x0` over `input`, as [`Integrator::integrate`].
+    fn run<D: Dynamics + ?Sized>(
+        &self,
+        model: &D,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats>;
+}
+
+impl<T: DynamicsIntegrator> Integrator for T {
+    fn integrate(
+        &self,
+        model: &Model,
+        input: &SampledInput,
+        x0: &State,
+        out: &mut dyn FnMut(usize, &State),
+    ) -> Result<SolverStats> {
+        self.run(model, input, x0, out)
+    }
+}
+
 /// Which integrator to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]

@@ -1,7 +1,7 @@
-use super::{Dynamics, Integrator, SolverStats};
+use super::{Dynamics, DynamicsIntegrator, SolverStats};
 use crate::error::Result;
 use crate::excitation::SampledInput;
-use crate::model::{Model, State};
+use crate::model::State;
 
 /// Classical fixed-step RK4 with `substeps` steps per input interval. Within an interval the
 /// input is linear (its rate constant), so the method keeps its 4th order; kinks fall on step
@@ -12,21 +12,8 @@ pub struct Rk4 {
     pub substeps: u32,
 }
 
-impl Integrator for Rk4 {
-    fn integrate(
-        &self,
-        model: &Model,
-        input: &SampledInput,
-        x0: &State,
-        out: &mut dyn FnMut(usize, &State),
-    ) -> Result<SolverStats> {
-        self.run(model, input, x0, out)
-    }
-}
-
-impl Rk4 {
-    /// Integrate any [`Dynamics`] (linear or nonlinear) over `input`, as [`Integrator::integrate`].
-    pub fn run<D: Dynamics + ?Sized>(
+impl DynamicsIntegrator for Rk4 {
+    fn run<D: Dynamics + ?Sized>(
         &self,
         model: &D,
         input: &SampledInput,

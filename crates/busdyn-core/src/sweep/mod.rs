@@ -8,6 +8,7 @@
 mod axis;
 mod design_points;
 mod digest;
+mod grid_columns;
 mod metric_table;
 mod paper_grid;
 mod replicates;
@@ -153,37 +154,7 @@ impl SweepResult {
     pub fn columns(&self) -> Vec<(String, ColumnData)> {
         let num =
             |f: &dyn Fn(&CaseResult) -> f64| ColumnData::Number(self.cases.iter().map(f).collect());
-        let mut cols = vec![("case".to_string(), num(&|c| c.index as f64))];
-        for (j, a) in self.axes.iter().enumerate() {
-            let col = match &a.values {
-                AxisValues::Classes(classes) => ColumnData::Text(
-                    self.cases
-                        .iter()
-                        .map(|c| classes[c.coords[j]].to_string())
-                        .collect(),
-                ),
-                AxisValues::Numbers(v) => num(&|c| v[c.coords[j]]),
-            };
-            cols.push((a.column_name(), col));
-        }
-        let mut varied: Vec<&'static str> = Vec::new();
-        for a in &self.axes {
-            if let Target::Params(names) = &a.target {
-                for n in names {
-                    if !varied.contains(n) {
-                        varied.push(n);
-                    }
-                }
-            }
-        }
-        for n in varied {
-            let unit = crate::params::param_info(n).map_or(String::new(), |p| p.unit_tag());
-            let name = format!("{n}_{unit}");
-            if cols.iter().any(|(c, _)| *c == name) {
-                continue; // an absolute axis on this parameter already holds its values
-            }
-            cols.push((name, num(&|c| c.params.get(n).expect("known"))));
-        }
+        let mut cols = grid_columns::grid_columns(&self.axes, &self.cases);
         for (k, metric) in METRICS.iter().enumerate() {
             cols.push((
                 metric.column.to_string(),

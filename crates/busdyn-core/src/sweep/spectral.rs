@@ -352,37 +352,7 @@ impl SpectralSweepResult {
         let num = |f: &dyn Fn(&SpectralCase) -> f64| {
             ColumnData::Number(self.cases.iter().map(f).collect())
         };
-        let mut cols = vec![("case".to_string(), num(&|c| c.index as f64))];
-        for (j, a) in self.axes.iter().enumerate() {
-            let col = match &a.values {
-                AxisValues::Classes(classes) => ColumnData::Text(
-                    self.cases
-                        .iter()
-                        .map(|c| classes[c.coords[j]].to_string())
-                        .collect(),
-                ),
-                AxisValues::Numbers(v) => num(&|c| v[c.coords[j]]),
-            };
-            cols.push((a.column_name(), col));
-        }
-        let mut varied: Vec<&'static str> = Vec::new();
-        for a in &self.axes {
-            if let Target::Params(names) = &a.target {
-                for n in names {
-                    if !varied.contains(n) {
-                        varied.push(n);
-                    }
-                }
-            }
-        }
-        for n in varied {
-            let unit = crate::params::param_info(n).map_or(String::new(), |p| p.unit_tag());
-            let name = format!("{n}_{unit}");
-            if cols.iter().any(|(c, _)| *c == name) {
-                continue;
-            }
-            cols.push((name, num(&|c| c.params.get(n).expect("known"))));
-        }
+        let mut cols = super::grid_columns::grid_columns(&self.axes, &self.cases);
         for (k, m) in SPECTRAL_METRICS.iter().enumerate() {
             cols.push((m.column.to_string(), num(&|c| (m.get)(&c.result))));
             if k == 0 {
