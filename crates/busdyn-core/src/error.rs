@@ -6,8 +6,10 @@ use thiserror::Error;
 /// Result alias used throughout the core.
 pub type Result<T> = std::result::Result<T, BusdynError>;
 
-/// Everything that can go wrong in busdyn, as a user-facing message.
+/// Everything that can go wrong in busdyn, as a user-facing message. Non-exhaustive: a later
+/// version may add a kind of error, so a `match` outside the crate ends with a wildcard.
 #[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum BusdynError {
     /// A numeric or named argument outside its allowed range or set.
     #[error("invalid {name} = {value}: {allowed}")]

@@ -134,6 +134,8 @@ fn exception(py: Python<'_>, e: &CoreError) -> PyResult<PyErr> {
         CoreError::Interrupted { what } => {
             Ok(PyKeyboardInterrupt::new_err(format!("interrupted: {what}")))
         }
+        // A kind of error added to the core later: busdyn's base class, with its message.
+        _ => make("BusdynError", &[]),
     }
 }
 
