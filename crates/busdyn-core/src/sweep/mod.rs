@@ -6,11 +6,12 @@
 //! sweep's memory stays bounded as the grid grows.
 
 mod axis;
+mod design_points;
 mod digest;
+mod grid_columns;
 mod metric_table;
 mod paper_grid;
 mod replicates;
-mod road_source;
 mod spectral;
 mod streaming;
 
@@ -19,7 +20,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 use serde::Serialize;
 
-pub use crate::road::RoadSpec;
+pub use crate::io::ColumnData;
+pub use crate::road::{RoadSource, RoadSpec};
 pub use axis::{Axis, AxisValues, GROUPS, Target, ValueMode, axis_names};
 pub use digest::{ROWS_SHOWN, SweepDigest};
 pub use metric_table::{METRICS, SweptMetric, heat_maps, metric};
@@ -28,13 +30,11 @@ pub use replicates::{
     MAX_REPLICATES, MetricSummary, ReplicatePoint, ReplicateResult, replicate_seed,
     run_replicate_points, run_replicates, student_t_975,
 };
-pub use road_source::RoadSource;
 pub use spectral::{
     SPECTRAL_METRICS, SpectralCase, SpectralMetric, SpectralSweepResult, SweepMethod,
     run_spectral_sweep, run_spectral_sweep_on, spectral_road,
 };
 
-use crate::assessment::{RunExtras, RunMetrics};
 use crate::energy::EnergyMeter;
 use crate::error::{BusdynError, Result};
 use crate::excitation::SampledInput;
@@ -43,6 +43,7 @@ use crate::nonlinear::{EventCounter, Nonlinear, NonlinearEvents, NonlinearModel,
 use crate::params::BusParams;
 use crate::road::{Profile, RoadClass};
 use crate::run::RunConfig;
+use crate::run_metrics::{RunExtras, RunMetrics};
 
 pub use crate::defaults::MAX_THREADS;
 
@@ -147,52 +148,13 @@ pub struct SweepResult {
     pub events: bool,
 }
 
-/// A column of a sweep table: numbers or text.
-#[derive(Debug, Clone, PartialEq)]
-pub enum ColumnData {
-    /// Numeric values.
-    Number(Vec<f64>),
-    /// Text values (labels, classes).
-    Text(Vec<String>),
-}
-
 impl SweepResult {
     /// Every result column in table order: case index, axis values, the varied parameters'
     /// absolute values, then the metrics with unit-bearing names.
     pub fn columns(&self) -> Vec<(String, ColumnData)> {
         let num =
             |f: &dyn Fn(&CaseResult) -> f64| ColumnData::Number(self.cases.iter().map(f).collect());
-        let mut cols = vec![("case".to_string(), num(&|c| c.index as f64))];
-        for (j, a) in self.axes.iter().enumerate() {
-            let col = match &a.values {
-                AxisValues::Classes(classes) => ColumnData::Text(
-                    self.cases
-                        .iter()
-                        .map(|c| classes[c.coords[j]].to_string())
-                        .collect(),
-                ),
-                AxisValues::Numbers(v) => num(&|c| v[c.coords[j]]),
-            };
-            cols.push((a.column_name(), col));
-        }
-        let mut varied: Vec<&'static str> = Vec::new();
-        for a in &self.axes {
-            if let Target::Params(names) = &a.target {
-                for n in names {
-                    if !varied.contains(n) {
-                        varied.push(n);
-                    }
-                }
-            }
-        }
-        for n in varied {
-            let unit = crate::params::param_info(n).map_or(String::new(), |p| p.unit_tag());
-            let name = format!("{n}_{unit}");
-            if cols.iter().any(|(c, _)| *c == name) {
-                continue; // an absolute axis on this parameter already holds its values
-            }
-            cols.push((name, num(&|c| c.params.get(n).expect("known"))));
-        }
+        let mut cols = grid_columns::grid_columns(&self.axes, &self.cases);
         for (k, metric) in METRICS.iter().enumerate() {
             cols.push((
                 metric.column.to_string(),

@@ -18,7 +18,6 @@ use crate::error::{BusdynError, Result};
 use crate::freq::spectral::{TIME_DOMAIN_ONLY_COLUMNS, TIME_DOMAIN_ONLY_NOTE};
 use crate::freq::{GridSettings, SpectralModel, SpectralResult, SpectralRoad};
 use crate::params::BusParams;
-use crate::recommend::{Coordinate, DesignPoint};
 use crate::road::RoadClass;
 
 /// One metric of a spectral sweep row.
@@ -353,37 +352,7 @@ impl SpectralSweepResult {
         let num = |f: &dyn Fn(&SpectralCase) -> f64| {
             ColumnData::Number(self.cases.iter().map(f).collect())
         };
-        let mut cols = vec![("case".to_string(), num(&|c| c.index as f64))];
-        for (j, a) in self.axes.iter().enumerate() {
-            let col = match &a.values {
-                AxisValues::Classes(classes) => ColumnData::Text(
-                    self.cases
-                        .iter()
-                        .map(|c| classes[c.coords[j]].to_string())
-                        .collect(),
-                ),
-                AxisValues::Numbers(v) => num(&|c| v[c.coords[j]]),
-            };
-            cols.push((a.column_name(), col));
-        }
-        let mut varied: Vec<&'static str> = Vec::new();
-        for a in &self.axes {
-            if let Target::Params(names) = &a.target {
-                for n in names {
-                    if !varied.contains(n) {
-                        varied.push(n);
-                    }
-                }
-            }
-        }
-        for n in varied {
-            let unit = crate::params::param_info(n).map_or(String::new(), |p| p.unit_tag());
-            let name = format!("{n}_{unit}");
-            if cols.iter().any(|(c, _)| *c == name) {
-                continue;
-            }
-            cols.push((name, num(&|c| c.params.get(n).expect("known"))));
-        }
+        let mut cols = super::grid_columns::grid_columns(&self.axes, &self.cases);
         for (k, m) in SPECTRAL_METRICS.iter().enumerate() {
             cols.push((m.column.to_string(), num(&|c| (m.get)(&c.result))));
             if k == 0 {
@@ -409,47 +378,6 @@ impl SpectralSweepResult {
         }
         let idx = coords.iter().zip(&dims).fold(0, |acc, (c, d)| acc * d + c);
         self.cases.get(idx)
-    }
-
-    /// The design points for [`crate::recommend::recommend`]: coordinates, parameters, a_w,
-    /// DLC per axle, the larger axle's r.m.s. suspension travel; no CF (time domain only).
-    /// Errors for a class axis (recommend per class instead).
-    pub fn design_points(&self) -> Result<Vec<DesignPoint>> {
-        self.cases
-            .iter()
-            .map(|c| {
-                let coords = self
-                    .axes
-                    .iter()
-                    .zip(&c.coords)
-                    .map(|(a, &i)| {
-                        let value = a.numbers().map(|v| v[i]).ok_or_else(|| {
-                            BusdynError::invalid(
-                                "recommend axis",
-                                &a.name,
-                                "numeric axes (run one recommendation per road class)",
-                            )
-                        })?;
-                        Ok(Coordinate {
-                            name: a.column_name(),
-                            value,
-                        })
-                    })
-                    .collect::<Result<Vec<_>>>()?;
-                let r = &c.result;
-                Ok(DesignPoint {
-                    coords,
-                    params: c.params,
-                    aw_m_s2: r.aw_m_s2,
-                    dlc_front: r.dlc_front,
-                    dlc_rear: r.dlc_rear,
-                    cf_front: None,
-                    cf_rear: None,
-                    susp_travel_m: Some(r.susp_travel_rms_front_m.max(r.susp_travel_rms_rear_m)),
-                    comfort: Some(r.comfort),
-                })
-            })
-            .collect()
     }
 }
 

@@ -1,7 +1,6 @@
 //! The integration tests of busdyn-core in one test binary (one link step for CI).
 
 mod assess;
-mod assessment;
 mod common;
 mod energy;
 mod freq_fit;
@@ -9,7 +8,9 @@ mod freq_frf;
 mod freq_modes;
 mod freq_spectral;
 mod freq_sweep;
+mod function_length;
 mod io;
+mod layers;
 mod metrics_comfort;
 mod metrics_psd;
 mod metrics_road_load;
@@ -20,6 +21,7 @@ mod nonlinear;
 mod nonlinear_params;
 mod params;
 mod recommend;
+mod record_comparison;
 mod road;
 mod road_datum;
 mod road_en13036;
@@ -29,7 +31,8 @@ mod road_iri;
 mod road_options;
 mod road_psd;
 mod road_tracks;
+mod run_metrics;
 mod solvers;
+mod source_scan;
 mod sweep;
 mod sweep_scale;
-mod validation;
