@@ -75,22 +75,29 @@ impl RoadReference {
         s
     }
 
-    /// What a user must be told about the start: with the zero initial state (the paper's
-    /// convention: the vehicle at rest in its static equilibrium on a level road) the front
-    /// wheel starts at another height than the rear by more than the road's r.m.s., so the run
-    /// begins with a spring preload that the road does not have.
-    pub fn warnings(&self, initial: crate::run::InitialState) -> Vec<String> {
-        let mut w: Vec<String> = self.suspect_units.iter().map(|s| s.message()).collect();
+    /// What a user must be told about these inputs whatever the start: elevations that look
+    /// like another length unit.
+    pub fn warnings(&self) -> Vec<String> {
+        self.suspect_units.iter().map(|s| s.message()).collect()
+    }
+
+    /// What a user of the zero initial state (the paper's convention: the vehicle at rest in
+    /// its static equilibrium on a level road) must be told: the front wheel starts at another
+    /// height than the rear by more than the road's r.m.s., so the run begins with a spring
+    /// preload that the road does not cause.
+    pub fn zero_start_warning(&self) -> Option<String> {
         let d = self.start_height_difference_m;
-        if initial == crate::run::InitialState::Zero && d.abs() > self.roughness_rms_m {
-            w.push(format!(
-                "zero initial state: the front wheel starts {:.4} m {} the rear (the road's r.m.s. over the run is {:.4} m), so the run starts with a transient the road does not cause; the default initial state (equilibrium) starts at rest on the road under the wheels",
+        (d.abs() > self.roughness_rms_m).then(|| {
+            format!(
+                "zero initial state: the front wheel starts {:.4} m {} the rear (the road's \
+                 r.m.s. over the run is {:.4} m), so the run starts with a transient the road \
+                 does not cause; the default initial state (equilibrium) starts at rest on the \
+                 road under the wheels",
                 d.abs(),
                 if d > 0.0 { "above" } else { "below" },
                 self.roughness_rms_m
-            ));
-        }
-        w
+            )
+        })
     }
 }
 

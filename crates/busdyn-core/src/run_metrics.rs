@@ -14,7 +14,7 @@ use crate::metrics::weighting::Weighting;
 use crate::model::Model;
 use crate::nonlinear::NonlinearEvents;
 use crate::params::G;
-use crate::run::{Response, RunConfig};
+use crate::run::{InitialState, Response, RunConfig};
 
 /// Damage exponent n of the generalised fourth-power law used by default.
 pub const DAMAGE_EXPONENT: f64 = 4.0;
@@ -134,10 +134,13 @@ impl RunMetrics {
             dissipation: extras.dissipation,
             events: extras.events,
             road: extras.road,
-            road_warnings: extras
-                .road
-                .map(|r| r.warnings(run.initial))
-                .unwrap_or_default(),
+            road_warnings: extras.road.map_or_else(Vec::new, |r| {
+                let mut w = r.warnings();
+                if run.initial == InitialState::Zero {
+                    w.extend(r.zero_start_warning());
+                }
+                w
+            }),
         })
     }
 

@@ -4,8 +4,8 @@
 //! a + g·V·t to every translational coordinate (K⁻¹ F_k [1, 1] is a rigid lift and a rigid heave
 //! at constant rate strains no spring or damper), so every figure of the run is unchanged.
 
-use busdyn_core::assessment::RunMetrics;
 use busdyn_core::road::{self, Profile};
+use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::solver::{SolverConfig, SolverKind};
 use busdyn_core::{BusParams, InitialState, RunConfig, simulate};
 
