@@ -1,4 +1,5 @@
-//! The options shared by the commands that drive the bus: the vehicle, the road and the run.
+//! The options shared by the commands that drive the bus: the vehicle, the road, the run and
+//! the sweep's grid.
 //! Each group only translates flags into the core's description (`BusParams`, `RoadOptions`,
 //! `RunConfig`); every default shown in `--help` is read from `busdyn_core::defaults`.
 
@@ -8,6 +9,7 @@ use busdyn_core::defaults;
 use busdyn_core::road::{Road, RoadClass, RoadOptions};
 use busdyn_core::run::InitialState;
 use busdyn_core::solver::{SolverConfig, SolverKind};
+use busdyn_core::sweep::{Axis, resolve_threads};
 use busdyn_core::{BusParams, Result, RunConfig, Vehicle};
 use clap::Args;
 
@@ -41,6 +43,36 @@ impl ParamsArgs {
         };
         v.validate()?;
         Ok(v)
+    }
+}
+
+/// The grid of a sweep and the threads that run it (`busdyn sweep`, `busdyn report`).
+#[derive(Args, Debug, Clone)]
+pub struct GridArgs {
+    /// Worker threads (default: all cores).
+    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(1, defaults::MAX_THREADS as i128))]
+    pub threads: Option<i128>,
+    /// Grid points per axis of the paper's study, from -50 % to +50 % (5: the paper's tables).
+    #[arg(long, value_name = "N", default_value_t = defaults::SWEEP_STEPS, conflicts_with = "vary",
+          value_parser = Int::<usize>::new(2, busdyn_core::sweep::MAX_PAPER_STEPS as i128))]
+    pub steps: usize,
+    /// A grid axis NAME=VALUES (repeatable; replaces the paper's study). NAME: stiffness, damping,
+    /// any parameter (c_fa, b_ra, ...), a nonlinear setting (rebound_ratio, front_bump_stop_gap_m, ...),
+    /// speed_kmh, seed, class. VALUES: -50,0,50 or -50:50:5
+    /// (per cent by default; `scale:` factors, `abs:` SI values), class letters A,B,C.
+    #[arg(long, value_name = "NAME=VALUES")]
+    pub vary: Vec<String>,
+}
+
+impl GridArgs {
+    /// The worker threads (all cores unless `--threads`), checked by the core.
+    pub fn threads(&self) -> Result<usize> {
+        resolve_threads(self.threads)
+    }
+
+    /// The grid's axes: the `--vary` axes, or the paper's study with `--steps` points per axis.
+    pub fn axes(&self) -> Result<Vec<Axis>> {
+        busdyn_core::sweep::axes_or_paper(&self.vary, self.steps)
     }
 }
 

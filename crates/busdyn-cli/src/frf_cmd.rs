@@ -78,7 +78,7 @@ pub fn run(a: &FrfArgs, out: &mut Out) -> Result<()> {
             .file_stem()
             .map_or("frf".to_string(), |s| s.to_string_lossy().into_owned());
         let fig = figure(&r)?;
-        crate::sweep_plots::write_figure(&fig, dir, &stem)?;
+        busdyn_report::write_figure(&fig, dir, &stem)?;
     }
     if let Some(path) = &a.json {
         crate::modes_cmd::write_json(path, &r)?;
@@ -138,7 +138,7 @@ fn figure(r: &FrfResult) -> Result<busdyn_plot::Figure> {
             chart = chart.series(Series::new(*name, &r.frequency_hz, &c.phase_deg));
         }
     }
-    chart.draw().map_err(crate::sweep_plots::plot_error)
+    chart.draw().map_err(busdyn_report::plot_error)
 }
 
 fn print(out: &mut Out, r: &FrfResult) -> Result<()> {

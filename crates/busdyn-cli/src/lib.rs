@@ -9,8 +9,6 @@
 
 mod args;
 mod assess_cmd;
-mod assess_plot;
-mod assess_table;
 mod frf_cmd;
 mod metrics_cmd;
 mod modes_cmd;
@@ -23,9 +21,6 @@ mod road_cmd;
 mod simulate_cmd;
 mod spectral_cmd;
 mod sweep_cmd;
-mod sweep_plots;
-mod sweep_replicates;
-mod sweep_spectral;
 mod validate_cmd;
 
 use std::ffi::OsString;

@@ -132,7 +132,7 @@ pub fn run(a: &RecommendArgs, out: &mut Out) -> Result<()> {
         let stem = path
             .file_stem()
             .map_or("pareto".to_string(), |s| s.to_string_lossy().into_owned());
-        crate::sweep_plots::write_figure(&figure(&rec, a.method)?, dir, &stem)?;
+        busdyn_report::write_figure(&figure(&rec, a.method)?, dir, &stem)?;
     }
     print(out, &report)?;
     for (flag, path) in outputs {
@@ -181,7 +181,7 @@ fn figure(r: &Recommendation, method: SweepMethod) -> Result<busdyn_plot::Figure
             s = s.label(i, short(&r.designs[i]));
         }
     }
-    s.draw().map_err(crate::sweep_plots::plot_error)
+    s.draw().map_err(busdyn_report::plot_error)
 }
 
 fn print(out: &mut Out, rep: &RecommendReport<'_>) -> Result<()> {

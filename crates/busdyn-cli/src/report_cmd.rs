@@ -4,17 +4,23 @@
 
 use std::path::PathBuf;
 
-use busdyn_core::sweep::{SweepControl, resolve_threads};
+use busdyn_core::sweep::SweepControl;
 use busdyn_core::{Result, defaults, io};
 use busdyn_report::{Provenance, Study, build_report};
 use clap::Args;
 
-use crate::args::{ParamsArgs, RoadArgs, RunArgs};
+use crate::args::{GridArgs, ParamsArgs, RoadArgs, RunArgs};
 use crate::out::Out;
-use crate::parse::Int;
 
 /// `busdyn report`.
 #[derive(Args, Debug)]
+// The shared grid flags, in the words that fit a report.
+#[command(
+    mut_arg("threads", |a| a.help("Worker threads of the sweep (default: all cores)")),
+    mut_arg("vary", |a| a.help(
+        "A grid axis NAME=VALUES (repeatable; replaces the paper's study), as for `busdyn sweep`"
+    )),
+)]
 pub struct ReportArgs {
     #[command(flatten)]
     pub params: ParamsArgs,
@@ -22,16 +28,8 @@ pub struct ReportArgs {
     pub road: RoadArgs,
     #[command(flatten)]
     pub run: RunArgs,
-    /// Worker threads of the sweep (default: all cores).
-    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(1, busdyn_core::defaults::MAX_THREADS as i128))]
-    pub threads: Option<i128>,
-    /// Grid points per axis of the paper's study, from -50 % to +50 % (5: the paper's tables).
-    #[arg(long, value_name = "N", default_value_t = defaults::SWEEP_STEPS, conflicts_with = "vary",
-          value_parser = Int::<usize>::new(2, busdyn_core::sweep::MAX_PAPER_STEPS as i128))]
-    pub steps: usize,
-    /// A grid axis NAME=VALUES (repeatable; replaces the paper's study), as for `busdyn sweep`.
-    #[arg(long, value_name = "NAME=VALUES")]
-    pub vary: Vec<String>,
+    #[command(flatten)]
+    pub grid: GridArgs,
     /// The HTML file to write.
     #[arg(long, short, value_name = "FILE.html", default_value = defaults::REPORT_FILE)]
     pub out: PathBuf,
@@ -39,8 +37,8 @@ pub struct ReportArgs {
 
 /// Run `busdyn report`; `command_line` is printed in the report's provenance.
 pub fn run(a: &ReportArgs, command_line: &str, out: &mut Out) -> Result<()> {
-    let threads = resolve_threads(a.threads)?;
-    let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
+    let threads = a.grid.threads()?;
+    let axes = a.grid.axes()?;
     let study = Study {
         params: a.params.load()?,
         road: a.road.build()?,

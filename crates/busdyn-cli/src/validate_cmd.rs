@@ -10,6 +10,7 @@ use busdyn_core::validation::{
 };
 use busdyn_core::{Result, Simulation, simulate};
 use busdyn_plot::{Axis, LineChart, Series};
+use busdyn_report::{plot_error, write_figure};
 use clap::builder::ValueParser;
 use clap::error::ErrorKind;
 use clap::{Arg, ArgAction, ArgMatches, Args, FromArgMatches};
@@ -17,7 +18,6 @@ use clap::{Arg, ArgAction, ArgMatches, Args, FromArgMatches};
 use crate::args::{ParamsArgs, RoadArgs, RunArgs};
 use crate::out::Out;
 use crate::parse::{Choice, Float};
-use crate::sweep_plots::{plot_error, write_figure};
 
 /// `busdyn validate`.
 #[derive(Args, Debug)]

@@ -62,7 +62,7 @@ pub fn run(a: &PsdArgs, out: &mut Out) -> Result<()> {
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("png"));
         if png {
-            let bytes = fig.to_png().map_err(crate::sweep_plots::plot_error)?;
+            let bytes = fig.to_png().map_err(busdyn_report::plot_error)?;
             io::write_bytes(path, &bytes)?;
         } else {
             io::write_bytes(path, fig.svg().as_bytes())?;
@@ -209,5 +209,5 @@ fn figure(psd: &RoadPsd) -> Result<busdyn_plot::Figure> {
     if psd.fit.is_some() {
         chart = chart.series(Series::new("ISO 8608 fit", &psd.band_n_cycles_m, &fit));
     }
-    chart.draw().map_err(crate::sweep_plots::plot_error)
+    chart.draw().map_err(busdyn_report::plot_error)
 }

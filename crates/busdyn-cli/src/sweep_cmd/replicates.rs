@@ -7,8 +7,9 @@ use busdyn_core::sweep::{
     ColumnData, PaperGrid, ReplicateResult, SweepControl, SweepSpec, heat_maps, run_replicates,
 };
 
+use super::args::SweepArgs;
+use super::table::GRID_PRINTED_MAX;
 use crate::out::Out;
-use crate::sweep_cmd::SweepArgs;
 
 /// Run the replicated sweep of `spec` and print/write it.
 pub fn run(
@@ -84,10 +85,7 @@ pub fn run(
         })?;
     }
     match PaperGrid::of(&result.first) {
-        Some(g)
-            if g.stiffness.len() <= crate::sweep_cmd::GRID_PRINTED_MAX
-                && g.damping.len() <= crate::sweep_cmd::GRID_PRINTED_MAX =>
-        {
+        Some(g) if g.stiffness.len() <= GRID_PRINTED_MAX && g.damping.len() <= GRID_PRINTED_MAX => {
             print_grids(out, &result, &g)?
         }
         _ => print_rows(out, &result)?,

@@ -1,70 +1,34 @@
 //! `busdyn sweep`: the paper's stiffness × damping study by default, any grid with `--vary`.
 
-use std::path::PathBuf;
-
 use busdyn_core::assessment::RunMetrics;
 use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
-    Axis, ColumnData, PaperGrid, ROWS_SHOWN, SweepControl, SweepDigest, SweepMethod, SweepResult,
-    SweepSpec, Target, heat_maps, resolve_threads, run_sweep_chunked,
+    Axis, ColumnData, PaperGrid, SweepControl, SweepDigest, SweepMethod, SweepResult, SweepSpec,
+    Target, heat_maps, run_sweep_chunked,
 };
 use busdyn_core::{Result, defaults, paper};
-use clap::Args;
 
-use crate::args::{ParamsArgs, RoadArgs, RunArgs};
 use crate::out::Out;
-use crate::parse::{Choice, Int};
 
-/// `busdyn sweep`.
-#[derive(Args, Debug)]
-pub struct SweepArgs {
-    #[command(flatten)]
-    pub params: ParamsArgs,
-    #[command(flatten)]
-    pub road: RoadArgs,
-    #[command(flatten)]
-    pub run: RunArgs,
-    /// Worker threads (default: all cores).
-    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(1, busdyn_core::defaults::MAX_THREADS as i128))]
-    pub threads: Option<i128>,
-    /// Grid points per axis of the paper's study, from -50 % to +50 % (5: the paper's tables).
-    #[arg(long, value_name = "N", default_value_t = defaults::SWEEP_STEPS, conflicts_with = "vary",
-          value_parser = Int::<usize>::new(2, busdyn_core::sweep::MAX_PAPER_STEPS as i128))]
-    pub steps: usize,
-    /// A grid axis NAME=VALUES (repeatable; replaces the paper's study). NAME: stiffness, damping,
-    /// any parameter (c_fa, b_ra, ...), a nonlinear setting (rebound_ratio, front_bump_stop_gap_m, ...),
-    /// speed_kmh, seed, class. VALUES: -50,0,50 or -50:50:5
-    /// (per cent by default; `scale:` factors, `abs:` SI values), class letters A,B,C.
-    #[arg(long, value_name = "NAME=VALUES")]
-    pub vary: Vec<String>,
-    /// Write every case as a CSV row.
-    #[arg(long, short, value_name = "FILE.csv")]
-    pub out: Option<PathBuf>,
-    /// Write SVG and PNG heat maps of a_w, DLC and CF into this folder (2-axis grids; with
-    /// `--method spectral` a_w and DLC, as `aw_spectral`, ...).
-    #[arg(long, value_name = "DIR")]
-    pub plot: Option<PathBuf>,
-    /// time: time-domain runs (every metric); spectral: the stationary response to the road's
-    /// ISO 8608 spectrum (a_w, DLC, r.m.s. values; no CF, MTVV, VDV), ~0.1 ms a case.
-    #[arg(long, default_value_t = SweepMethod::default(), value_parser = Choice::<SweepMethod>::new(&SweepMethod::NAMES))]
-    pub method: SweepMethod,
-    /// Run every grid point on N realisations of the synthetic road (seeds derived from the
-    /// road's seed) and report each metric's mean, std and 95 % confidence interval.
-    #[arg(long, value_name = "N",
-          value_parser = Int::<usize>::new(2, busdyn_core::sweep::MAX_REPLICATES as i128))]
-    pub replicates: Option<usize>,
-}
+mod args;
+mod plots;
+mod replicates;
+mod spectral;
+mod table;
+
+pub use args::SweepArgs;
+use table::{GRID_PRINTED_MAX, print_row_table};
 
 /// Run `busdyn sweep`.
 pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     if a.method == SweepMethod::Spectral {
-        return crate::sweep_spectral::run(a, out);
+        return spectral::run(a, out);
     }
-    let threads = resolve_threads(a.threads)?;
+    let threads = a.grid.threads()?;
     let vehicle = a.params.vehicle()?;
     let road = a.road.build()?;
     let road_label = road.describe();
-    let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
+    let axes = a.grid.axes()?;
     if let Some(dir) = a.plot.as_ref().filter(|d| !d.is_dir()) {
         std::fs::create_dir_all(dir).map_err(|e| io::io_error("write", dir, &e))?;
     }
@@ -75,15 +39,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
         axes,
     };
     if let Some(n) = a.replicates {
-        return crate::sweep_replicates::run(
-            &spec,
-            &vehicle.nonlinear,
-            n,
-            threads,
-            &road_label,
-            a,
-            out,
-        );
+        return replicates::run(&spec, &vehicle.nonlinear, n, threads, &road_label, a, out);
     }
     let total: usize = spec.axes.iter().map(Axis::len).product();
     let bar = crate::out::progress_bar(total, "cases", 1);
@@ -175,7 +131,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
             &|m, c| digest.mapped_value(m, c).unwrap_or(f64::NAN),
             &road_label,
         )?;
-        crate::sweep_plots::write(&spec, &result, maps, &road_label, dir, out)?;
+        plots::write(&spec, &result, maps, &road_label, dir, out)?;
     }
     match PaperGrid::of(&result) {
         Some(g) => print_paper_study(out, &g)?,
@@ -186,11 +142,6 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     }
     Ok(())
 }
-
-/// Most points per axis of a grid printed whole; the sweep keeps only its first
-/// [`ROWS_SHOWN`] rows (and the lines through nominal), so a printed grid must fit in them.
-pub(crate) const GRID_PRINTED_MAX: usize = 11;
-const _: () = assert!(GRID_PRINTED_MAX * GRID_PRINTED_MAX <= ROWS_SHOWN);
 
 fn varies_nonlinear(axes: &[Axis]) -> bool {
     axes.iter()
@@ -311,7 +262,7 @@ fn print_paper_study(out: &mut Out, g: &PaperGrid) -> Result<()> {
     Ok(())
 }
 
-/// The headline columns of the first [`ROWS_SHOWN`] of `n_rows` rows (`r` holds at least those).
+/// The headline columns of the first [`ROWS_SHOWN`](busdyn_core::sweep::ROWS_SHOWN) of `n_rows` rows (`r` holds at least those).
 fn print_rows(out: &mut Out, r: &SweepResult, n_rows: usize) -> Result<()> {
     let cols = r.columns();
     let keep = |n: &str| {
@@ -329,41 +280,4 @@ fn print_rows(out: &mut Out, r: &SweepResult, n_rows: usize) -> Result<()> {
     };
     let shown: Vec<&(String, ColumnData)> = cols.iter().filter(|(n, _)| keep(n)).collect();
     print_row_table(out, &shown, n_rows)
-}
-
-/// The columns `shown` as a table of their first 200 rows (`n_rows` in all; the rest is in
-/// `--out`); text columns as wide as their longest entry.
-pub(crate) fn print_row_table(
-    out: &mut Out,
-    shown: &[&(String, ColumnData)],
-    n_rows: usize,
-) -> Result<()> {
-    let width = |(n, c): &(String, ColumnData)| match c {
-        ColumnData::Number(_) => 12.max(n.len()),
-        ColumnData::Text(v) => v
-            .iter()
-            .map(String::len)
-            .chain([n.len()])
-            .max()
-            .unwrap_or(0),
-    };
-    for col in shown {
-        write!(out, "  {:>w$}", col.0, w = width(col))?;
-    }
-    writeln!(out)?;
-    let limit = ROWS_SHOWN;
-    for i in 0..n_rows.min(limit) {
-        for col in shown {
-            let w = width(col);
-            match &col.1 {
-                ColumnData::Number(v) => write!(out, "  {:>w$.5}", v[i])?,
-                ColumnData::Text(v) => write!(out, "  {:>w$}", v[i])?,
-            }
-        }
-        writeln!(out)?;
-    }
-    if n_rows > limit {
-        writeln!(out, "... {} more rows (see --out)", n_rows - limit)?;
-    }
-    Ok(())
 }

@@ -4,8 +4,7 @@
 use busdyn_core::Result;
 use busdyn_core::assess::{Assessment, Range};
 use busdyn_plot::{Axis, Band, Figure, LineChart, Series};
-
-use crate::sweep_plots::plot_error;
+use busdyn_report::plot_error;
 
 /// One case's curves over x = 0 (the start) to the last year.
 struct Curves {

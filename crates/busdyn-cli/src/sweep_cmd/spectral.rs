@@ -6,12 +6,13 @@
 use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
     Axis, ColumnData, SPECTRAL_METRICS, SpectralSweepResult, SweepControl, SweepSpec, Target,
-    resolve_threads, run_spectral_sweep,
+    run_spectral_sweep,
 };
 use busdyn_core::{BusdynError, Result};
 
+use super::args::SweepArgs;
+use super::table::{GRID_PRINTED_MAX, print_row_table};
 use crate::out::Out;
-use crate::sweep_cmd::SweepArgs;
 
 /// Run `busdyn sweep --method spectral`.
 pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
@@ -25,10 +26,10 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     if let Some(dir) = a.plot.as_ref().filter(|d| !d.is_dir()) {
         std::fs::create_dir_all(dir).map_err(|e| io::io_error("write", dir, &e))?;
     }
-    let threads = resolve_threads(a.threads)?;
+    let threads = a.grid.threads()?;
     let params = a.params.load()?;
     let road = a.road.build()?;
-    let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
+    let axes = a.grid.axes()?;
     let spec = SweepSpec {
         params,
         road: road.sweep_source(),
@@ -98,7 +99,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
 
 fn print_grid_or_rows(out: &mut Out, r: &SpectralSweepResult) -> Result<()> {
     let two_numeric = r.axes.len() == 2 && r.axes.iter().all(|a| a.numbers().is_some());
-    if two_numeric && r.axes[0].len() <= 11 && r.axes[1].len() <= 11 {
+    if two_numeric && r.axes[0].len() <= GRID_PRINTED_MAX && r.axes[1].len() <= GRID_PRINTED_MAX {
         let (x, y) = (&r.axes[0], &r.axes[1]);
         for col in ["aw_m_s2", "dlc_front", "dlc_rear"] {
             let m = SPECTRAL_METRICS
@@ -144,5 +145,5 @@ fn print_grid_or_rows(out: &mut Out, r: &SpectralSweepResult) -> Result<()> {
             || ["aw_m_s2", "comfort", "dlc_front", "dlc_rear"].contains(&n)
     };
     let shown: Vec<&(String, ColumnData)> = cols.iter().filter(|(n, _)| keep(n)).collect();
-    crate::sweep_cmd::print_row_table(out, &shown, r.cases.len())
+    print_row_table(out, &shown, r.cases.len())
 }

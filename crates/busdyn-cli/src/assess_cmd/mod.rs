@@ -12,6 +12,9 @@ use clap::Args;
 
 use crate::out::Out;
 
+mod plot;
+mod table;
+
 /// `busdyn assess`.
 #[derive(Args, Debug)]
 pub struct AssessArgs {
@@ -65,7 +68,7 @@ pub fn run(a: &AssessArgs, out: &mut Out) -> Result<()> {
         };
     }
     if a.defaults {
-        return crate::assess_table::print_defaults(out, &Scenario::defaults());
+        return table::print_defaults(out, &Scenario::defaults());
     }
     io::check_distinct_outputs(&a.outputs())?;
     let scenario = match &a.file {
@@ -94,10 +97,10 @@ pub fn run(a: &AssessArgs, out: &mut Out) -> Result<()> {
         })?;
     }
     if let Some(path) = &a.plot {
-        let fig = crate::assess_plot::figure(&assessment)?;
+        let fig = plot::figure(&assessment)?;
         io::write_bytes(path, fig.svg().as_bytes())?;
     }
-    crate::assess_table::print(out, &assessment, scenario.source(), secs)?;
+    table::print(out, &assessment, scenario.source(), secs)?;
     for (flag, path) in a.outputs() {
         let what = match flag {
             "--json" => "the assessment",

@@ -7,10 +7,9 @@ use std::path::Path;
 
 use busdyn_core::Result;
 use busdyn_core::sweep::{SweepResult, SweepSpec};
+use busdyn_report::write_figure;
 
 use crate::out::Out;
-
-pub use busdyn_report::{plot_error, write_figure};
 
 /// Write the figures of a sweep into `dir` (SVG and PNG each) and list them: its heat `maps`
 /// and the overlays of the paper's lines through nominal, re-simulated from `result`'s cases.
