@@ -57,7 +57,7 @@ set -e
 [ "$code" -eq 2 ] || fail "busdyn simulate --speed -5 exited $code, not 2"
 [ ! -s out.txt ] && grep -q "invalid speed" err.txt || fail "error not on stderr"
 # Ctrl-C (SIGINT to the job's process group) stops a long sweep as it stops the binary
-# (hardening.rs, ctrl_c_stops_a_sweep_cleanly): exit code 130, "busdyn: interrupted" on stderr,
+# (crates/busdyn-cli/tests/cli/hardening.rs, ctrl_c_stops_a_sweep_cleanly): exit code 130, "busdyn: interrupted" on stderr,
 # no partial CSV, within seconds. Job control (`set -m`) gives the job SIGINT as a terminal
 # would: without it a script's `&` starts the job with SIGINT ignored, and Python keeps that.
 set -m

@@ -3,34 +3,10 @@
 //! file:line.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
 use serde_json::Value;
 
-fn busdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_busdyn"))
-        .args(args)
-        .output()
-        .expect("run busdyn")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn ok(args: &[&str]) -> String {
-    let o = busdyn(args);
-    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
-    stdout(&o)
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use super::common::*;
 
 /// The example scenario as `busdyn assess --example` writes it.
 fn example_text() -> String {
@@ -231,20 +207,6 @@ fn defaults_lists_every_default_with_its_source() {
         !o.lines()
             .any(|l| l.trim_start().starts_with("pavement.snpk"))
     );
-}
-
-fn assert_fails(args: &[&str], needles: &[&str]) {
-    let o = busdyn(args);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{args:?} should fail: {}",
-        stdout(&o)
-    );
-    let e = stderr(&o);
-    for n in needles {
-        assert!(e.contains(n), "{args:?}: '{n}' not in: {e}");
-    }
 }
 
 #[test]

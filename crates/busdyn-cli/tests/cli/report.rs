@@ -2,25 +2,9 @@
 //! file is written and parses as SVG (usvg, the parser resvg renders with) and as PNG; the
 //! report is one HTML file with its tables and figures; bad inputs exit 2 naming the value.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
-fn busdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_busdyn"))
-        .args(args)
-        .output()
-        .expect("run busdyn")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("busdyn-report-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+use super::common::*;
 
 /// The SVG parses (usvg) and its PNG twin starts with the PNG signature.
 fn check_pair(dir: &Path, stem: &str) {

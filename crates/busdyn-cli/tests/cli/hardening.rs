@@ -8,17 +8,7 @@ use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_busdyn"))
-}
-
-fn busdyn(args: &[&str]) -> Output {
-    bin().args(args).output().expect("run busdyn")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use super::common::*;
 
 fn tmpdir() -> tempfile::TempDir {
     tempfile::tempdir().unwrap()

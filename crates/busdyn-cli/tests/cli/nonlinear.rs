@@ -2,29 +2,9 @@
 //! and prints its events; the CSV, the metrics JSON and the sweep agree with each other; a bad
 //! `[nonlinear]` table names its file and line; `--solver exact` is refused naming the features.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn busdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_busdyn"))
-        .args(args)
-        .output()
-        .expect("run busdyn")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("busdyn-nl-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+use super::common::*;
 
 fn example() -> String {
     concat!(
@@ -49,33 +29,6 @@ fn refused(o: &Output, needles: &[&str]) {
     for n in needles {
         assert!(e.contains(n), "missing {n:?} in {e}");
     }
-}
-
-/// The columns of a busdyn CSV (after its `#` line) by header name.
-fn read_csv(path: &PathBuf) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let header: Vec<String> = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let mut cols = vec![Vec::new(); header.len()];
-    for l in lines {
-        for (c, v) in cols.iter_mut().zip(l.split(',')) {
-            c.push(v.parse::<f64>().unwrap_or(f64::NAN));
-        }
-    }
-    (header, cols)
-}
-
-fn col<'a>(h: &[String], c: &'a [Vec<f64>], name: &str) -> &'a [f64] {
-    let i = h
-        .iter()
-        .position(|n| n == name)
-        .unwrap_or_else(|| panic!("no column {name} in {h:?}"));
-    &c[i]
 }
 
 const POTHOLE: [&str; 8] = [
@@ -123,7 +76,7 @@ fn csv_and_metrics_json_agree_on_the_pothole_case() {
     args.extend(POTHOLE);
     let o = busdyn(&args);
     assert!(o.status.success(), "{}", stderr(&o));
-    let (h, c) = read_csv(&csv);
+    let (h, c) = csv_columns(&csv);
     let j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let nl = &j["nonlinear"];
@@ -230,7 +183,7 @@ fn sweep_over_the_rebound_ratio_matches_single_runs() {
         s.contains("solver dopri5") && s.contains("airborne_fraction_front"),
         "{s}"
     );
-    let (h, c) = read_csv(&csv);
+    let (h, c) = csv_columns(&csv);
     assert_eq!(col(&h, &c, "rebound_ratio"), &[1.0, 2.0, 3.0]);
     col(&h, &c, "bump_stop_impacts_rear");
     // The last case is the example itself: the same DLC as `simulate` (second path).

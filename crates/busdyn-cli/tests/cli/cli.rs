@@ -2,29 +2,7 @@
 //! bad input exits non-zero with a message naming the value, the place and what is allowed,
 //! leaving existing output files untouched.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn busdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_busdyn"))
-        .args(args)
-        .output()
-        .expect("run busdyn")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("busdyn-cli-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+use super::common::*;
 
 #[test]
 fn simulate_runs_on_embedded_defaults_and_writes_csv() {
@@ -64,20 +42,6 @@ fn params_prints_the_effective_parameters() {
     let o = busdyn(&["params"]);
     assert!(o.status.success());
     assert!(stdout(&o).contains("c_fa  = 350000.0"), "{}", stdout(&o));
-}
-
-fn assert_fails(args: &[&str], needles: &[&str]) {
-    let o = busdyn(args);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{args:?} should fail: {}",
-        stdout(&o)
-    );
-    let e = stderr(&o);
-    for n in needles {
-        assert!(e.contains(n), "{args:?}: '{n}' not in: {e}");
-    }
 }
 
 #[test]
@@ -271,29 +235,6 @@ fn sweep_results_do_not_depend_on_the_thread_count() {
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
 }
 
-/// The numeric columns of a busdyn CSV (after its `#` line) by header name.
-fn csv_columns(path: &PathBuf) -> Vec<(String, Vec<f64>)> {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| {
-            l.split(',')
-                .map(|v| v.parse().unwrap_or(f64::NAN))
-                .collect()
-        })
-        .collect();
-    header
-        .into_iter()
-        .enumerate()
-        .map(|(j, h)| (h, rows.iter().map(|r| r[j]).collect()))
-        .collect()
-}
-
-fn column<'a>(cols: &'a [(String, Vec<f64>)], name: &str) -> &'a [f64] {
-    &cols.iter().find(|(h, _)| h == name).expect(name).1
-}
-
 // Each replicate is an ordinary sweep on one of the printed seeds: the summary columns are the
 // sample mean, the sample standard deviation and mean ± t·s/√n with t(0.975, 2 dof) = 4.303
 // (Student's t table, e.g. NIST/SEMATECH e-Handbook 1.3.6.7.2), recomputed here from three
@@ -353,15 +294,16 @@ fn replicated_sweeps_summarise_the_plain_sweeps_of_their_seeds_and_map_them() {
             csv_columns(&f)
         })
         .collect();
-    let summary = csv_columns(&rep);
+    let (sh, sc) = csv_columns(&rep);
+    let column = |name: &str| col(&sh, &sc, name);
     for metric in ["aw_m_s2", "dlc_front", "cf_rear"] {
-        let mean = column(&summary, &format!("{metric}_mean"));
-        let std = column(&summary, &format!("{metric}_std"));
-        let lo = column(&summary, &format!("{metric}_ci95_lo"));
-        let hi = column(&summary, &format!("{metric}_ci95_hi"));
+        let mean = column(&format!("{metric}_mean"));
+        let std = column(&format!("{metric}_std"));
+        let lo = column(&format!("{metric}_ci95_lo"));
+        let hi = column(&format!("{metric}_ci95_hi"));
         assert_eq!(mean.len(), 6);
         for k in 0..6 {
-            let x: Vec<f64> = plain.iter().map(|c| column(c, metric)[k]).collect();
+            let x: Vec<f64> = plain.iter().map(|(h, c)| col(h, c, metric)[k]).collect();
             let m = x.iter().sum::<f64>() / 3.0;
             let sd = (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / 2.0).sqrt();
             let h = 4.303 * sd / 3f64.sqrt();

@@ -5,95 +5,16 @@
 //! exits 2 with a message naming the value, the place and what is allowed.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
 use busdyn_core::road::{ProfileFilter, RoadInfo, default_road};
-use serde_json::Value;
 
-fn busdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_busdyn"))
-        .args(args)
-        .output()
-        .expect("run busdyn")
-}
+use super::common::*;
 
-fn ok(args: &[&str]) -> String {
-    let o = busdyn(args);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn assert_fails(args: &[&str], needles: &[&str]) {
-    let o = busdyn(args);
-    let e = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{args:?} should fail: {e}");
-    assert!(!e.contains("panicked"), "{args:?}: {e}");
-    for n in needles {
-        assert!(e.contains(n), "{args:?}: '{n}' not in: {e}");
-    }
-}
-
-fn json(path: &Path) -> Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-/// Equal JSON trees, numbers to a relative 1e-12.
-fn assert_close(a: &Value, b: &Value, at: &str) {
-    match (a, b) {
-        (Value::Number(x), Value::Number(y)) => {
-            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
-            assert!(
-                (x - y).abs() <= 1e-12 * x.abs().max(y.abs()),
-                "{at}: {x} vs {y}"
-            );
-        }
-        (Value::Object(x), Value::Object(y)) => {
-            assert_eq!(
-                x.keys().collect::<Vec<_>>(),
-                y.keys().collect::<Vec<_>>(),
-                "{at}"
-            );
-            for (k, v) in x {
-                assert_close(v, &y[k], &format!("{at}.{k}"));
-            }
-        }
-        (Value::Array(x), Value::Array(y)) => {
-            assert_eq!(x.len(), y.len(), "{at}");
-            for (i, (v, w)) in x.iter().zip(y).enumerate() {
-                assert_close(v, w, &format!("{at}[{i}]"));
-            }
-        }
-        _ => assert_eq!(a, b, "{at}"),
-    }
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-/// The data rows of a CSV written by busdyn (after the `#` comment and the header).
-fn csv_columns(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let header: Vec<String> = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let mut cols = vec![Vec::new(); header.len()];
-    for l in lines {
-        for (c, v) in cols.iter_mut().zip(l.split(',')) {
-            c.push(v.parse::<f64>().unwrap());
-        }
-    }
-    (header, cols)
-}
+/// JSON numbers agree to a relative 1e-12.
+const TOL: Tol = Tol {
+    rel: 1e-12,
+    abs: 0.0,
+};
 
 #[test]
 fn road_info_on_the_default_road_prints_its_iri_and_class() {
@@ -115,7 +36,7 @@ fn road_info_on_the_default_road_prints_its_iri_and_class() {
     // core is built with other optimisation settings than the binary's).
     let want = serde_json::to_value(RoadInfo::of(default_road(), Some(50.0)).unwrap()).unwrap();
     let got = json(&j);
-    assert_close(&got, &want, "info");
+    assert_close(&got, &want, "info", TOL);
     for key in [
         "length_m",
         "spacing_m",
@@ -242,7 +163,7 @@ fn sine_csv(path: &Path, lambda: f64) {
 
 /// Amplitude of the middle half of the filtered profile (away from the ends).
 fn middle_amplitude(path: &Path) -> f64 {
-    let (_, cols) = csv_columns(path);
+    let (_, cols) = csv_numbers(path);
     let z = &cols[1];
     let mid = &z[z.len() / 4..3 * z.len() / 4];
     mid.iter().fold(0.0f64, |m, v| m.max(v.abs()))
@@ -344,7 +265,7 @@ fn road_psd_writes_the_spectrum_and_the_class_picture() {
     // A generated class-C road classifies as C (ISO 8608 class limits).
     assert!(out.contains("-> class C"), "{out}");
     assert!(out.contains("one-third-octave bands"), "{out}");
-    let (header, cols) = csv_columns(&csv);
+    let (header, cols) = csv_numbers(&csv);
     assert_eq!(header, ["n_cycles_m", "psd_m3", "fit_psd_m3"]);
     // Bins 1/segment apart from the first: 4096 points of 0.05 m → 1/204.8 cycles/m.
     let dn = cols[0][1] - cols[0][0];
@@ -429,7 +350,7 @@ fn tracks_and_tyre_options_reach_simulate_and_sweep() {
         "--metrics-json",
         s(&m),
     ]);
-    let (header, cols) = csv_columns_mixed(&grid);
+    let (header, cols) = csv_rows(&grid);
     let seed = header.iter().position(|h| h == "seed").unwrap();
     let aw_col = header.iter().position(|h| h == "aw_m_s2").unwrap();
     let row = cols
@@ -441,22 +362,6 @@ fn tracks_and_tyre_options_reach_simulate_and_sweep() {
         swept,
         json(&m)["metrics"]["comfort"]["aw"].as_f64().unwrap()
     );
-}
-
-/// Header and rows as text (sweep tables hold labels too).
-fn csv_columns_mixed(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let header = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(str::to_string).collect())
-        .collect();
-    (header, rows)
 }
 
 #[test]

@@ -4,80 +4,18 @@
 //! frequencies and eigenvalues"; the ISO 8608 closed-form road r.m.s.), and every bad input
 //! exits 2 naming the value and what is allowed.
 
-use std::path::Path;
-use std::process::{Command, Output};
-
 use busdyn_core::BusParams;
 use busdyn_core::freq::{SpectralRoad, evaluate, modes};
 use busdyn_core::road::RoadClass;
-use serde_json::Value;
 
-fn busdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_busdyn"))
-        .args(args)
-        .output()
-        .expect("run busdyn")
-}
+use super::common::*;
 
-fn ok(args: &[&str]) -> String {
-    let o = busdyn(args);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn assert_fails(args: &[&str], needles: &[&str]) {
-    let o = busdyn(args);
-    let e = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{args:?} should fail: {e}");
-    assert!(!e.contains("panicked"), "{args:?}: {e}");
-    for n in needles {
-        assert!(e.contains(n), "{args:?}: '{n}' not in: {e}");
-    }
-}
-
-fn json(path: &Path) -> Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-/// Equal JSON trees, numbers to a relative 1e-11 (the test build and the binary are optimised
-/// differently, so the last bits of a float may differ).
-fn assert_close(a: &Value, b: &Value, at: &str) {
-    match (a, b) {
-        (Value::Number(x), Value::Number(y)) => {
-            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
-            assert!(
-                (x - y).abs() <= 1e-11 * x.abs().max(y.abs()) + 1e-12,
-                "{at}: {x} vs {y}"
-            );
-        }
-        (Value::Object(x), Value::Object(y)) => {
-            assert_eq!(
-                x.keys().collect::<Vec<_>>(),
-                y.keys().collect::<Vec<_>>(),
-                "{at}"
-            );
-            for (k, v) in x {
-                assert_close(v, &y[k], &format!("{at}.{k}"));
-            }
-        }
-        (Value::Array(x), Value::Array(y)) => {
-            assert_eq!(x.len(), y.len(), "{at}");
-            for (i, (v, w)) in x.iter().zip(y).enumerate() {
-                assert_close(v, w, &format!("{at}[{i}]"));
-            }
-        }
-        _ => assert_eq!(a, b, "{at}"),
-    }
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+/// The test build and the binary are optimised differently, so the last bits of a float may
+/// differ: numbers agree to a relative 1e-11.
+const TOL: Tol = Tol {
+    rel: 1e-11,
+    abs: 1e-12,
+};
 
 #[test]
 fn modes_prints_the_table_and_writes_the_core_result() {
@@ -89,7 +27,7 @@ fn modes_prints_the_table_and_writes_the_core_result() {
         "{text}"
     );
     let want = serde_json::to_value(modes(&BusParams::ik301()).unwrap()).unwrap();
-    assert_close(&json(&j), &want, "modes");
+    assert_close(&json(&j), &want, "modes", TOL);
     let m = &json(&j)["modes"];
     // Six oscillating pairs or real (overdamped) eigenvalues: 7 for the IK-301.
     assert!(m.as_array().unwrap().len() >= 6);
@@ -131,7 +69,12 @@ fn spectral_json_equals_the_core_and_the_closed_form_road() {
         80.0,
     )
     .unwrap();
-    assert_close(&json(&j), &serde_json::to_value(&want).unwrap(), "spectral");
+    assert_close(
+        &json(&j),
+        &serde_json::to_value(&want).unwrap(),
+        "spectral",
+        TOL,
+    );
     for k in [
         "aw_m_s2",
         "acc_driver_rms_m_s2",
