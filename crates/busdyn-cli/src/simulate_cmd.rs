@@ -183,16 +183,7 @@ fn print_summary(
         &m.front_axle_acceleration,
         &m.rear_axle_acceleration,
     ];
-    type Row = fn(&SignalStats) -> f64;
-    let rows: [(&str, Row); 6] = [
-        ("maximum", |s| s.max),
-        ("minimum", |s| s.min),
-        ("mean", |s| s.mean),
-        ("dispersion", |s| s.dispersion),
-        ("standard deviation", |s| s.std),
-        ("RMS", |s| s.rms),
-    ];
-    for (name, f) in rows {
+    for (name, f) in SignalStats::TABLE3_ROWS {
         writeln!(
             out,
             "{name:<20} {:>10.4} {:>10.4} {:>10.4}",

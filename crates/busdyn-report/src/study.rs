@@ -287,16 +287,7 @@ pub fn build_report(
         &metrics.front_axle_acceleration,
         &metrics.rear_axle_acceleration,
     ];
-    type Stat = fn(&SignalStats) -> f64;
-    let stats: [(&str, Stat); 6] = [
-        ("maximum", |s| s.max),
-        ("minimum", |s| s.min),
-        ("mean", |s| s.mean),
-        ("dispersion", |s| s.dispersion),
-        ("standard deviation", |s| s.std),
-        ("RMS", |s| s.rms),
-    ];
-    let rows: Vec<Vec<String>> = stats
+    let rows: Vec<Vec<String>> = SignalStats::TABLE3_ROWS
         .iter()
         .map(|(n, g)| {
             let mut row = vec![n.to_string()];

@@ -24,7 +24,21 @@ pub struct SignalStats {
     pub rms: f64,
 }
 
+/// How one statistic is read from a [`SignalStats`].
+pub type Statistic = fn(&SignalStats) -> f64;
+
 impl SignalStats {
+    /// The rows of the paper's Table 3, in its order: each statistic's name and its value in a
+    /// [`SignalStats`] (the dispersion in the signal's unit squared).
+    pub const TABLE3_ROWS: [(&'static str, Statistic); 6] = [
+        ("maximum", |s| s.max),
+        ("minimum", |s| s.min),
+        ("mean", |s| s.mean),
+        ("dispersion", |s| s.dispersion),
+        ("standard deviation", |s| s.std),
+        ("RMS", |s| s.rms),
+    ];
+
     /// Statistics of `x`. Errors if `x` is empty or holds a non-finite sample (index reported).
     pub fn of(x: &[f64]) -> Result<Self> {
         validate::signal("signal statistics", x, 1, "one value at least")?;
