@@ -104,6 +104,30 @@ pub fn sweep_overlays(
     Ok(out)
 }
 
+/// One line of the overlays (`letter` a for stiffness, b for damping) and what its captions say.
+struct Line<'a> {
+    letter: &'a str,
+    name: &'a str,
+    what: &'static str,
+    legend: String,
+    levels: &'a [Level],
+    road: &'a str,
+}
+
+impl Line<'_> {
+    /// Every field, for the figures' format strings.
+    fn parts(&self) -> (&str, &str, &str, &str, &[Level], &str) {
+        (
+            self.letter,
+            self.name,
+            self.what,
+            &self.legend,
+            self.levels,
+            self.road,
+        )
+    }
+}
+
 /// The five overlays of one line (`letter` a for stiffness, b for damping).
 fn line_figures(
     letter: &str,
@@ -116,9 +140,26 @@ fn line_figures(
     } else {
         "suspension damping b_fa, b_ra"
     };
-    let legend = format!("levels in % of nominal {what}");
-    let mut out = Vec::new();
+    let line = Line {
+        letter,
+        name,
+        what,
+        legend: format!("levels in % of nominal {what}"),
+        levels,
+        road,
+    };
+    Ok(vec![
+        fig6_driver_acceleration(&line)?,
+        fig7_seat_contact_force(&line)?,
+        fig8_psd_driver(&line)?,
+        fig10_tyre_forces(&line)?,
+        fig11_psd_axle_load(&line)?,
+    ])
+}
 
+/// Fig. 6: the driver acceleration, one curve per level.
+fn fig6_driver_acceleration(line: &Line) -> Result<NamedFigure> {
+    let (letter, name, what, legend, levels, road) = line.parts();
     let y = "driver acceleration z̈_d [m/s²]";
     let mut c = LineChart::new(
         titled(
@@ -131,7 +172,7 @@ fn line_figures(
     for l in levels {
         c = c.series(Series::new(&l.label, &l.t, &l.driver));
     }
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: format!("fig6{letter}_driver_acceleration_{name}"),
         caption: format!("Driver vertical acceleration, one curve per level of {what} ({legend})."),
         paper_figure: Some(if letter == "a" { "Fig. 6a" } else { "Fig. 6b" }),
@@ -141,8 +182,12 @@ fn line_figures(
             &[],
         )],
         figure: c.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// Fig. 7: the seat contact force per level, with zero.
+fn fig7_seat_contact_force(line: &Line) -> Result<NamedFigure> {
+    let (letter, name, what, legend, levels, road) = line.parts();
     let y = "seat contact force F [N]";
     let mut c = LineChart::new(
         titled(
@@ -156,7 +201,7 @@ fn line_figures(
         c = c.series(Series::new(&l.label, &l.t, &l.seat));
     }
     c = c.reference(RefLine::horizontal(0.0, "zero: driver leaves the seat"));
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: format!("fig7{letter}_seat_contact_force_{name}"),
         caption: format!("Driver–seat contact force per level of {what} ({legend})."),
         paper_figure: Some("Fig. 7"),
@@ -166,8 +211,12 @@ fn line_figures(
             &[0.0],
         )],
         figure: c.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// Fig. 8: the PSD of the driver's acceleration per level.
+fn fig8_psd_driver(line: &Line) -> Result<NamedFigure> {
+    let (letter, name, what, legend, levels, road) = line.parts();
     let mut c = LineChart::new(
         titled(
             &format!("Fig. 8{letter} — PSD of driver acceleration by {name}"),
@@ -179,7 +228,7 @@ fn line_figures(
     for l in levels {
         c = c.series(Series::new(&l.label, &l.spectra.freq_hz, &l.spectra.driver));
     }
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: format!("fig8{letter}_psd_driver_{name}"),
         caption: format!(
             "Welch PSD of the driver's vertical acceleration per level of {what} ({legend})."
@@ -191,8 +240,12 @@ fn line_figures(
             &[],
         )],
         figure: c.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// Fig. 10: the tyre force of each axle per level, with the static load and zero.
+fn fig10_tyre_forces(line: &Line) -> Result<NamedFigure> {
+    let (letter, name, what, legend, levels, road) = line.parts();
     let ys = ["front tyre load Z_f [kN]", "rear tyre load Z_r [kN]"];
     let mut c = LineChart::new(
         titled(&format!("Fig. 10{letter} — tyre forces by {name}"), road),
@@ -217,7 +270,7 @@ fn line_figures(
             &[s, 0.0],
         ));
     }
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: format!("fig10{letter}_tyre_forces_{name}"),
         caption: format!(
             "Tyre force of each axle per level of {what} ({legend}), with the static load and zero."
@@ -225,8 +278,12 @@ fn line_figures(
         paper_figure: Some("Fig. 10"),
         panels,
         figure: c.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// Fig. 11: the PSD of the dynamic load of each axle per level.
+fn fig11_psd_axle_load(line: &Line) -> Result<NamedFigure> {
+    let (letter, name, what, legend, levels, road) = line.parts();
     let ys = ["front: PSD of Z_dyn [N²/Hz]", "rear: PSD of Z_dyn [N²/Hz]"];
     let mut c = LineChart::new(
         titled(
@@ -254,7 +311,7 @@ fn line_figures(
             &[],
         ));
     }
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: format!("fig11{letter}_psd_axle_load_{name}"),
         caption: format!(
             "Welch PSD of the dynamic load of each axle per level of {what} ({legend})."
@@ -266,8 +323,7 @@ fn line_figures(
         }),
         panels,
         figure: c.draw().map_err(plot_error)?,
-    });
-    Ok(out)
+    })
 }
 
 #[cfg(test)]

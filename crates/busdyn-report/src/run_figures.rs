@@ -103,11 +103,24 @@ pub(crate) fn titled(name: &str, road: &str) -> String {
 /// Errors: the PSD of a run too short for Welch's segments, or a figure the plot crate
 /// refuses (named value and what is allowed).
 pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure>> {
+    let accelerations = accelerations_figure(sim, road_label)?;
+    let tyre_loads = tyre_loads_figure(sim, road_label)?;
+    let seat = seat_contact_force_figure(sim, road_label)?;
+    let sp = Spectra::of(&sim.response, sim.model.static_loads, sim.run.dt_s)?;
+    Ok(vec![
+        accelerations,
+        tyre_loads,
+        seat,
+        psd_driver_figure(&sp, road_label)?,
+        psd_axle_loads_figure(&sp, road_label)?,
+        road_under_wheels_figure(sim, road_label)?,
+    ])
+}
+
+/// The vertical accelerations of the driver and the axles (Fig. 5, simulated).
+fn accelerations_figure(sim: &Simulation, road_label: &str) -> Result<NamedFigure> {
     let r = &sim.response;
     let t = &r.t_s;
-    let st = sim.model.static_loads;
-    let mut out = Vec::new();
-
     // Vertical accelerations: driver, front axle, rear axle (Table 3's signals; Fig. 5 simulated).
     let acc = [
         ("driver z̈_d [m/s²]", "driver", &r.acceleration[dof::DRIVER]),
@@ -133,7 +146,7 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
         }
         chart = chart.series(Series::new(*name, t, v));
     }
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: "accelerations".into(),
         caption: "Vertical accelerations of the driver, the front axle and the rear axle (the \
                   signals of Table 3; the simulated half of Fig. 5)."
@@ -144,8 +157,14 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
             .map(|(l, _, v)| panel_range(l, [v.as_slice()], &[]))
             .collect(),
         figure: chart.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// The tyre loads per axle against the static load and zero (Fig. 10, nominal case).
+fn tyre_loads_figure(sim: &Simulation, road_label: &str) -> Result<NamedFigure> {
+    let r = &sim.response;
+    let t = &r.t_s;
+    let st = sim.model.static_loads;
     // Tyre loads in kN against the static load and zero (loss of contact).
     let kn: [Vec<f64>; 2] =
         std::array::from_fn(|i| r.tyre_load_n[i].iter().map(|z| z / 1e3).collect());
@@ -167,7 +186,7 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
             .reference(RefLine::horizontal(0.0, "zero: loss of contact"));
         panels.push(panel_range(labels[i], [kn[i].as_slice()], &[s, 0.0]));
     }
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: "tyre_loads".into(),
         caption: "Total tyre load per axle, Z = Z_st + Z_dyn, with the static load and the zero \
                   line (a load at zero means the tyre leaves the road)."
@@ -175,8 +194,13 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
         paper_figure: Some("Fig. 10 (nominal case)"),
         panels,
         figure: chart.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// The driver–seat contact force against its static value and zero (Fig. 7, nominal case).
+fn seat_contact_force_figure(sim: &Simulation, road_label: &str) -> Result<NamedFigure> {
+    let r = &sim.response;
+    let t = &r.t_s;
     // Driver–seat contact force F = m_d (g + z̈_d): positive while in contact.
     let f_label = "seat contact force F [N]";
     let static_f = sim.model.params.m_d * G;
@@ -191,7 +215,7 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
         format!("static m_d g = {static_f:.0} N"),
     ))
     .reference(RefLine::horizontal(0.0, "zero: driver leaves the seat"));
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: "seat_contact_force".into(),
         caption: "Contact force between driver and seat, F = m_d (g + z̈_d), with its static \
                   value and zero (below zero the driver would leave the seat)."
@@ -203,10 +227,12 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
             &[static_f, 0.0],
         )],
         figure: chart.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// The PSD of the driver's acceleration, Wk-weighted, and Wk itself (Fig. 8, nominal case).
+fn psd_driver_figure(sp: &Spectra, road_label: &str) -> Result<NamedFigure> {
     // PSDs: the driver's acceleration with its Wk-weighted spectrum and Wk itself.
-    let sp = Spectra::of(r, st, sim.run.dt_s)?;
     let wk: Vec<f64> = sp
         .freq_hz
         .iter()
@@ -223,7 +249,7 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
     .series(Series::new("Wk-weighted |W_k|² G", &sp.freq_hz, &weighted))
     .panel(Axis::log10(wk_label))
     .series(Series::new("ISO 2631-1 Wk", &sp.freq_hz, &wk));
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: "psd_driver".into(),
         caption: format!(
             "Welch PSD of the driver's vertical acceleration (MATLAB pwelch defaults, up to {PSD_MAX_HZ} Hz), \
@@ -235,8 +261,11 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
             panel_range(wk_label, [wk.as_slice()], &[]),
         ],
         figure: chart.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// The PSDs of the dynamic axle loads (Fig. 11, nominal case).
+fn psd_axle_loads_figure(sp: &Spectra, road_label: &str) -> Result<NamedFigure> {
     // PSDs of the dynamic axle loads.
     let chart = LineChart::new(
         titled("PSD of the dynamic axle loads", road_label),
@@ -245,7 +274,7 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
     )
     .series(Series::new("front axle", &sp.freq_hz, &sp.load[0]))
     .series(Series::new("rear axle", &sp.freq_hz, &sp.load[1]));
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: "psd_axle_loads".into(),
         caption: "Welch PSD of the dynamic tyre load Z − Z_st of each axle.".into(),
         paper_figure: Some("Fig. 11 (nominal case)"),
@@ -255,8 +284,13 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
             &[],
         )],
         figure: chart.draw().map_err(plot_error)?,
-    });
+    })
+}
 
+/// The road under the front and rear wheels.
+fn road_under_wheels_figure(sim: &Simulation, road_label: &str) -> Result<NamedFigure> {
+    let r = &sim.response;
+    let t = &r.t_s;
     // The road under each wheel, mm.
     let mm: [Vec<f64>; 2] = std::array::from_fn(|i| r.road_m[i].iter().map(|z| z * 1e3).collect());
     let road_y = "road elevation ζ [mm]";
@@ -267,7 +301,7 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
     )
     .series(Series::new("under the front wheel ζ_1", t, &mm[0]))
     .series(Series::new("under the rear wheel ζ_2", t, &mm[1]));
-    out.push(NamedFigure {
+    Ok(NamedFigure {
         stem: "road_under_wheels".into(),
         caption: format!(
             "Road elevation under the front and rear wheels at {} km/h: the rear wheel sees the \
@@ -281,8 +315,7 @@ pub fn run_figures(sim: &Simulation, road_label: &str) -> Result<Vec<NamedFigure
             &[],
         )],
         figure: chart.draw().map_err(plot_error)?,
-    });
-    Ok(out)
+    })
 }
 
 /// The road profile: elevation against distance, both tracks when it has two (the paper's

@@ -5,16 +5,20 @@
 
 use std::fmt::Write;
 
-use busdyn_core::assess::{Range, Scenario, assess};
+use busdyn_core::assess::{Assessment, Range, Scenario, assess};
 use busdyn_core::assessment::RunMetrics;
+use busdyn_core::freq::modal::ModalAnalysis;
+use busdyn_core::freq::spectral::SpectralResult;
 use busdyn_core::freq::{SpectralRoad, evaluate, modes};
 use busdyn_core::metrics::stats::SignalStats;
 use busdyn_core::params::PARAMS;
-use busdyn_core::road::Road;
-use busdyn_core::road::RoadInfo;
-use busdyn_core::sweep::{Axis, PaperGrid, SweepControl, SweepSpec, heat_maps, run_sweep_with};
-use busdyn_core::{BusParams, Result, RunConfig, paper, simulate};
+use busdyn_core::road::{Road, RoadClass, RoadInfo};
+use busdyn_core::sweep::{
+    Axis, PaperGrid, SweepControl, SweepResult, SweepSpec, heat_maps, run_sweep_with,
+};
+use busdyn_core::{BusParams, Result, RunConfig, Simulation, paper, simulate};
 
+use crate::HeatMaps;
 use crate::figures::NamedFigure;
 use crate::html::{self, escape, table};
 
@@ -172,7 +176,36 @@ pub fn build_report(
     };
     let version = env!("CARGO_PKG_VERSION");
 
-    // Provenance and settings.
+    provenance_section(&mut page, study, prov, version, &road_label, &sim, &result);
+    vehicle_section(&mut page, study, &sim);
+    road_section(&mut page, &road_fig, &info);
+    let run_warnings = nominal_run_section(&mut page, &metrics, &run_figs);
+    study_section(&mut page, &result, &maps, &overlays);
+    frequency_section(&mut page, &modal, spectral.as_ref(), &info, &metrics);
+    assessment_section(&mut page, &scenario, &assessment);
+
+    let mut warnings = run_warnings;
+    warnings.extend(assessment.warnings.iter().cloned());
+    let html = assemble(&page, version, &road_label, prov);
+    Ok(StudyReport {
+        html,
+        figures: page.figures,
+        tables: page.tables,
+        sweep_cases: result.cases.len(),
+        warnings,
+    })
+}
+
+/// The provenance table: version, command, date, road, run and sweep settings.
+fn provenance_section(
+    page: &mut Page,
+    study: &Study,
+    prov: &Provenance,
+    version: &str,
+    road_label: &str,
+    sim: &Simulation,
+    result: &SweepResult,
+) {
     page.section("provenance", "Run settings and provenance");
     let r = &study.run;
     let grid: Vec<String> = study
@@ -191,7 +224,7 @@ pub fn build_report(
             vec!["busdyn version".into(), version.into()],
             vec!["command".into(), prov.command_line.clone()],
             vec!["date".into(), prov.date_utc.clone()],
-            vec!["road".into(), road_label.clone()],
+            vec!["road".into(), road_label.to_string()],
             vec!["speed".into(), format!("{} km/h", r.speed_kmh)],
             vec![
                 "duration, step".into(),
@@ -221,8 +254,10 @@ pub fn build_report(
          synthetic stand-in, so the paper's columns are context, not targets.",
     );
     page.end();
+}
 
-    // Vehicle.
+/// The vehicle's parameters in the paper's Table 1 order and its static tyre loads.
+fn vehicle_section(page: &mut Page, study: &Study, sim: &Simulation) {
     page.section("vehicle", "Vehicle parameters");
     let rows: Vec<Vec<String>> = PARAMS
         .iter()
@@ -251,13 +286,13 @@ pub fn build_report(
         f(st[1], 1)
     ));
     page.end();
+}
 
-    // Road.
+/// The road's figure and summary (IRI, ISO 8608 class).
+fn road_section(page: &mut Page, road_fig: &NamedFigure, info: &RoadInfo) {
     page.section("road", "Road");
-    page.figure(&road_fig);
+    page.figure(road_fig);
     let opt = |v: Option<f64>, d: usize| v.map_or("n/a".to_string(), |x| f(x, d));
-    let class =
-        |c: Option<busdyn_core::road::RoadClass>| c.map_or("n/a".to_string(), |c| c.to_string());
     page.table(
         "road-info",
         "Road summary (IRI by the quarter-car of ASTM E1926; ISO 8608 class from the fitted Gd(n0))",
@@ -270,8 +305,8 @@ pub fn build_report(
             vec!["IRI, m/km".into(), opt(info.iri_m_km, 3)],
             vec!["fitted Gd(n0), m³".into(), opt(info.gd_n0_m3.map(|g| g * 1e6), 3) + " ×10⁻⁶"],
             vec!["fitted waviness w".into(), opt(info.waviness, 2)],
-            vec!["ISO 8608 class (fitted w)".into(), class(info.iso8608_class)],
-            vec!["ISO 8608 class (w = 2)".into(), class(info.iso8608_class_w2)],
+            vec!["ISO 8608 class (fitted w)".into(), class_text(info.iso8608_class)],
+            vec!["ISO 8608 class (w = 2)".into(), class_text(info.iso8608_class_w2)],
             vec!["elevation r.m.s., mm".into(), f(info.elevation_m.rms * 1e3, 3)],
         ],
     );
@@ -279,8 +314,15 @@ pub fn build_report(
         page.note(n);
     }
     page.end();
+}
 
-    // Nominal run.
+/// The nominal run: Table 3, comfort and road load, its warnings and figures; returns the
+/// warnings.
+fn nominal_run_section(
+    page: &mut Page,
+    metrics: &RunMetrics,
+    run_figs: &[NamedFigure],
+) -> Vec<String> {
     page.section("nominal-run", "Nominal run");
     let cols: [&SignalStats; 3] = [
         &metrics.driver_acceleration,
@@ -355,19 +397,22 @@ pub fn build_report(
     } else {
         page.warnings(&run_warnings);
     }
-    for fig in &run_figs {
+    for fig in run_figs {
         page.figure(fig);
     }
     page.end();
+    run_warnings
+}
 
-    // The sweep.
+/// The sweep: the paper's tables, the response surfaces and the overlays through nominal.
+fn study_section(page: &mut Page, result: &SweepResult, maps: &HeatMaps, overlays: &[NamedFigure]) {
     page.section("study", "Stiffness and damping study");
     page.p(&format!(
         "{} cases; the paper's tables are the one-at-a-time lines through nominal of the grid.",
         result.cases.len()
     ));
-    match PaperGrid::of(&result) {
-        Some(g) => paper_tables(&mut page, &g),
+    match PaperGrid::of(result) {
+        Some(g) => paper_tables(page, &g),
         None => page.note("The grid is not the paper's stiffness × damping study: Tables 4, 6 and 7 are left out."),
     }
     page.h3("Response surfaces");
@@ -381,13 +426,22 @@ pub fn build_report(
     }
     if !overlays.is_empty() {
         page.h3("One-at-a-time overlays");
-        for o in &overlays {
+        for o in overlays {
             page.figure(o);
         }
     }
     page.end();
+}
 
-    // Frequency domain.
+/// Modes, the EU road-friendly criteria and the spectral route beside the nominal run.
+fn frequency_section(
+    page: &mut Page,
+    modal: &ModalAnalysis,
+    spectral: Option<&SpectralResult>,
+    info: &RoadInfo,
+    metrics: &RunMetrics,
+) {
+    let (lf, lr) = (&metrics.front_axle_load, &metrics.rear_axle_load);
     page.section("frequency-domain", "Frequency domain");
     let rows: Vec<Vec<String>> = modal
         .modes
@@ -439,13 +493,13 @@ pub fn build_report(
             ],
         ],
     );
-    match &spectral {
+    match spectral {
         Some(s) => page.table(
             "spectral",
             "Spectral route: the road's stationary ISO 8608 spectrum through the model's frequency responses",
             &["metric", "spectral", "time domain (nominal run)"],
             &[
-                vec!["ISO 8608 class of Gd(n0)".into(), s.iso8608_class.to_string(), class(info.iso8608_class)],
+                vec!["ISO 8608 class of Gd(n0)".into(), s.iso8608_class.to_string(), class_text(info.iso8608_class)],
                 vec!["a_w, m/s²".into(), f(s.aw_m_s2, 4), metrics.comfort.as_ref().map_or("n/a".into(), |c| f(c.aw, 4))],
                 vec!["comfort".into(), s.comfort.to_string(), metrics.comfort.as_ref().map_or("n/a".into(), |c| c.comfort_label.to_string())],
                 vec!["DLC front".into(), f(s.dlc_front, 4), f(lf.dlc, 4)],
@@ -463,8 +517,10 @@ pub fn build_report(
         );
     }
     page.end();
+}
 
-    // Assessment.
+/// The fuel/CO2 assessment of the example scenario: its cases and their differences.
+fn assessment_section(page: &mut Page, scenario: &Scenario, assessment: &Assessment) {
     page.section("assessment", "Fuel and CO2 assessment (example scenario)");
     page.p(&format!(
         "{}: {} case(s), {} years at {} km/h, per {} km of lane; road: {}; reference case: {}. Ranged figures are central [lower, upper].",
@@ -523,19 +579,12 @@ pub fn build_report(
     );
     page.warnings(&assessment.warnings);
     page.end();
-
-    let mut warnings = run_warnings;
-    warnings.extend(assessment.warnings.iter().cloned());
-    let html = assemble(&page, version, &road_label, prov);
-    Ok(StudyReport {
-        html,
-        figures: page.figures,
-        tables: page.tables,
-        sweep_cases: result.cases.len(),
-        warnings,
-    })
 }
 
+/// An ISO 8608 class, or n/a.
+fn class_text(c: Option<RoadClass>) -> String {
+    c.map_or("n/a".to_string(), |c| c.to_string())
+}
 /// Tables 4, 6 and 7: busdyn's one-at-a-time lines, the paper's values beside them when the
 /// grid is the paper's.
 fn paper_tables(page: &mut Page, g: &PaperGrid) {
