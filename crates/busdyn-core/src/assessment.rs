@@ -18,6 +18,14 @@ use crate::run::{Response, RunConfig};
 /// Damage exponent n of the generalised fourth-power law used by default.
 pub const DAMAGE_EXPONENT: f64 = 4.0;
 
+/// Largest dynamic load coefficient a run may report. A DLC of 1 already means tyre loads that
+/// swing by their static value (lift-off at every second bump); 100 is no vehicle on a road but
+/// an integration that grew without bound or a road in the wrong unit.
+pub const MAX_PLAUSIBLE_DLC: f64 = 100.0;
+
+/// Largest r.m.s. vertical acceleration (driver or axle) a run may report, m/s² (about 1 000 g).
+pub const MAX_PLAUSIBLE_ACCELERATION_M_S2: f64 = 1e4;
+
 /// Everything busdyn reports about one run.
 #[derive(Debug, Clone, Serialize)]
 pub struct RunMetrics {
@@ -48,6 +56,10 @@ pub struct RunMetrics {
     pub dissipation: Dissipation,
     /// Lift-offs, separations and stop impacts of a nonlinear run; `None` for a linear run.
     pub events: Option<NonlinearEvents>,
+    /// Notes on how the run was integrated that a user must see (an RK4 step near the stability
+    /// limit of a nonlinear model); empty for most runs.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub solver_notes: Vec<String>,
 }
 
 /// What [`RunMetrics::compute`] reads besides the time histories it always needs.
@@ -111,7 +123,12 @@ impl RunMetrics {
             Some(forces) => forces.iter().for_each(|&f| count(f)),
             None => driver_acc.iter().for_each(|&a| count(m_d * (G + a))),
         }
-        Ok(Self {
+        let mut solver_notes = Vec::new();
+        if extras.events.is_some() && run.solver.kind == crate::solver::SolverKind::Rk4 {
+            let step = run.dt_s / f64::from(run.solver.rk4_substeps.max(1));
+            solver_notes.extend(crate::solver::stability::nonlinear_rk4_warning(model, step));
+        }
+        let m = Self {
             comfort,
             skipped,
             driver_acceleration: driver_stats,
@@ -124,7 +141,101 @@ impl RunMetrics {
             seat_contact_loss_fraction: lost as f64 / driver_acc.len() as f64,
             dissipation: extras.dissipation,
             events: extras.events,
-        })
+            solver_notes,
+        };
+        m.check_plausible()?;
+        Ok(m)
+    }
+
+    /// Refuse figures that cannot be a result: a non-finite one (a history that overflowed),
+    /// a DLC above [`MAX_PLAUSIBLE_DLC`] or an r.m.s. acceleration above
+    /// [`MAX_PLAUSIBLE_ACCELERATION_M_S2`]. The one check of every run's metrics, so such a
+    /// figure is an error and never a table row.
+    fn check_plausible(&self) -> Result<()> {
+        let mut figures: Vec<(&str, f64)> = Vec::with_capacity(40);
+        for (name, s) in [
+            ("driver acceleration", &self.driver_acceleration),
+            ("front axle acceleration", &self.front_axle_acceleration),
+            ("rear axle acceleration", &self.rear_axle_acceleration),
+        ] {
+            figures.extend([
+                (name, s.max),
+                (name, s.min),
+                (name, s.rms),
+                (name, s.dispersion),
+            ]);
+        }
+        for (name, a) in [
+            ("front axle load", &self.front_axle_load),
+            ("rear axle load", &self.rear_axle_load),
+        ] {
+            figures.extend([
+                (name, a.std_n),
+                (name, a.max_n),
+                (name, a.dlc),
+                (name, a.crest_factor),
+                (name, a.eisenmann),
+                (name, a.power_mean_factor),
+            ]);
+        }
+        if let Some(c) = &self.comfort {
+            let w = "ISO 2631-1 comfort";
+            figures.extend([
+                (w, c.aw),
+                (w, c.aw_freq),
+                (w, c.mtvv),
+                (w, c.vdv),
+                (w, c.evdv),
+            ]);
+        }
+        figures.extend(self.spatial_damage_95.map(|d| ("spatial damage factor", d)));
+        figures.push(("driver-seat contact force", self.seat_contact_min_n));
+        let d = &self.dissipation;
+        figures.extend([
+            ("dissipated power", d.total_mean_power_w),
+            ("dissipated energy per km", d.energy_per_km_j),
+        ]);
+        let why = "the integration grew without bound (an explicit step beyond its stability \
+                   limit, parameters many orders of magnitude apart) or the road is not in metres";
+        if let Some((name, v)) = figures.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(BusdynError::Numerical {
+                what: "run metrics".into(),
+                message: format!("a figure of the {name} is {v}: {why}"),
+            });
+        }
+        for (axle, a) in [
+            ("front", &self.front_axle_load),
+            ("rear", &self.rear_axle_load),
+        ] {
+            if a.dlc > MAX_PLAUSIBLE_DLC {
+                return Err(BusdynError::Numerical {
+                    what: "run metrics".into(),
+                    message: format!(
+                        "the {axle} axle's DLC is {:e}, above {MAX_PLAUSIBLE_DLC} (tyre loads \
+                         swinging by {MAX_PLAUSIBLE_DLC} times their static value cannot come from \
+                         a vehicle on a road): {why}",
+                        a.dlc
+                    ),
+                });
+            }
+        }
+        for (name, s) in [
+            ("driver", &self.driver_acceleration),
+            ("front axle", &self.front_axle_acceleration),
+            ("rear axle", &self.rear_axle_acceleration),
+        ] {
+            if s.rms > MAX_PLAUSIBLE_ACCELERATION_M_S2 {
+                return Err(BusdynError::Numerical {
+                    what: "run metrics".into(),
+                    message: format!(
+                        "the {name}'s r.m.s. acceleration is {:e} m/s², above \
+                         {MAX_PLAUSIBLE_ACCELERATION_M_S2:e} m/s² (about 1 000 g): {why}",
+                        s.rms
+                    ),
+                });
+            }
+        }
+        Ok(())
     }
 
     /// Metrics of a full [`Response`].
@@ -190,6 +301,7 @@ impl RunMetrics {
         for s in &self.skipped {
             w.push(format!("skipped: {s}"));
         }
+        w.extend(self.solver_notes.iter().cloned());
         if let Some(c) = self.comfort.as_ref().filter(|c| !c.basic_method_sufficient) {
             w.push(format!(
                 "ISO 2631-1 6.2/6.3: the basic (r.m.s.) method may underestimate this vibration (crest factor {:.2}, MTVV/a_w {:.2}, VDV/(a_w T^1/4) {:.2}); see MTVV and VDV",

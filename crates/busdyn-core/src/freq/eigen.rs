@@ -45,6 +45,37 @@ pub fn decompose<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<EigenDecompos
     Ok(EigenDecomposition { values, vectors })
 }
 
+/// Largest real part, relative to the Frobenius norm of the state matrix, that an eigenvalue of
+/// a passive model may show from rounding alone (a QR eigen-solver's eigenvalues are exact for
+/// a matrix within about 1e-16·‖A‖ of A).
+pub const PASSIVE_RE_TOL: f64 = 1e-9;
+
+/// The eigen-decomposition of the state matrix of `model`, refused when an eigenvalue has a
+/// positive real part beyond rounding: springs and dampers only dissipate energy, so a
+/// growing mode means the parameters are numerically meaningless (masses, stiffnesses or
+/// dampings many orders of magnitude apart), not a property of the vehicle. Every route that
+/// needs the model's eigenvalues (modes, frequency responses, the spectral route, the RK4 step
+/// check) goes through here.
+pub fn state_eigen(
+    model: &crate::model::Model,
+) -> Result<EigenDecomposition<{ crate::model::NX }>> {
+    let eig = decompose(&model.a)?;
+    let tol = PASSIVE_RE_TOL * model.a.norm();
+    if let Some(l) = eig
+        .values
+        .iter()
+        .filter(|l| l.re > tol)
+        .max_by(|x, y| x.re.total_cmp(&y.re))
+    {
+        return Err(BusdynError::invalid(
+            "vehicle parameters",
+            format!("eigenvalue {:.4e} {:+.4e}j 1/s", l.re, l.im),
+            "a model whose modes decay: a passive model (springs and dampers) has no eigenvalue              with a positive real part; this one is numerically meaningless (check the masses,              stiffnesses and dampings for values many orders of magnitude apart)",
+        ));
+    }
+    Ok(eig)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

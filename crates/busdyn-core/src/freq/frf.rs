@@ -13,7 +13,7 @@ use std::f64::consts::PI;
 use nalgebra::{Complex, SMatrix};
 use serde::Serialize;
 
-use super::eigen::{EigenDecomposition, decompose};
+use super::eigen::{EigenDecomposition, state_eigen};
 use super::outputs::{Output, all_outputs};
 use crate::error::{BusdynError, Result};
 use crate::metrics::weighting::Weighting;
@@ -67,7 +67,7 @@ impl FrequencyResponse {
     /// The modal evaluator of `outputs` for `model` (falls back to the direct solve when the
     /// eigenvectors are ill-conditioned, see [`MAX_EIGENVECTOR_CONDITION`]).
     pub fn new(model: &Model, outputs: Vec<Output>) -> Result<Self> {
-        let eig = decompose(&model.a)?;
+        let eig = state_eigen(model)?;
         Ok(Self::from_decomposition(model, &eig, outputs))
     }
 

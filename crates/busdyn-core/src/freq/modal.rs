@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 use nalgebra::Complex;
 use serde::Serialize;
 
-use super::eigen::{EigenDecomposition, decompose};
+use super::eigen::{EigenDecomposition, state_eigen};
 use crate::error::Result;
 use crate::model::{Model, NQ, NX, dof};
 use crate::params::BusParams;
@@ -104,7 +104,7 @@ pub struct ModalAnalysis {
 /// Modal analysis of the bus with `params`.
 pub fn modes(params: &BusParams) -> Result<ModalAnalysis> {
     let model = Model::new(params)?;
-    let eig = decompose(&model.a)?;
+    let eig = state_eigen(&model)?;
     Ok(analyse(&model, &eig))
 }
 

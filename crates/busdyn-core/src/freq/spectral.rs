@@ -10,7 +10,7 @@
 
 use serde::Serialize;
 
-use super::eigen::decompose;
+use super::eigen::state_eigen;
 use super::frf::FrequencyResponse;
 use super::grid::{GridSettings, Peak, Quadrature, integration_grid};
 use super::outputs::{Output, acceleration, deflections, tyre_loads};
@@ -271,7 +271,7 @@ impl SpectralModel {
         validate_speed_kmh(speed_kmh)?;
         road.validate()?;
         let model = Model::new(params)?;
-        let eig = decompose(&model.a)?;
+        let eig = state_eigen(&model)?;
         let mut peaks = Vec::with_capacity(NX);
         for lambda in eig.values.iter() {
             let zeta = -lambda.re / lambda.norm();

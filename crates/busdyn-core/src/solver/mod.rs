@@ -6,6 +6,7 @@
 mod dopri5;
 mod exact;
 mod rk4;
+pub mod stability;
 
 use std::str::FromStr;
 
@@ -221,10 +222,13 @@ impl SolverConfig {
     ) -> Result<SolverStats> {
         self.check_run(input)?;
         match self.kind.resolve(false) {
-            SolverKind::Rk4 => Rk4 {
-                substeps: self.rk4_substeps,
+            SolverKind::Rk4 => {
+                stability::check_rk4_step(model, self.rk4_step_s(input), "the model")?;
+                Rk4 {
+                    substeps: self.rk4_substeps,
+                }
+                .integrate(model, input, x0, out)
             }
-            .integrate(model, input, x0, out),
             SolverKind::Dopri5 => Dopri5 {
                 rtol: self.rtol,
                 atol: self.atol,
@@ -247,10 +251,19 @@ impl SolverConfig {
         self.check_run(input)?;
         let nonlinear = !model.nonlinear.is_linear();
         match self.kind.resolve(nonlinear) {
-            SolverKind::Rk4 => Rk4 {
-                substeps: self.rk4_substeps,
+            SolverKind::Rk4 => {
+                // Near static equilibrium the nonlinear model is its linearisation: a step
+                // beyond that model's limit grows there whatever the stops do.
+                stability::check_rk4_step(
+                    &model.linear_model()?,
+                    self.rk4_step_s(input),
+                    "the nonlinear model's linearisation at static equilibrium",
+                )?;
+                Rk4 {
+                    substeps: self.rk4_substeps,
+                }
+                .run(model, input, x0, out)
             }
-            .run(model, input, x0, out),
             SolverKind::Dopri5 => Dopri5 {
                 rtol: self.rtol,
                 atol: self.atol,
@@ -269,6 +282,11 @@ impl SolverConfig {
                 Exact.integrate(&model.linear_model()?, input, x0, out)
             }
         }
+    }
+
+    /// The RK4 step of a run on `input`: the sample interval over the substeps, s.
+    pub fn rk4_step_s(&self, input: &SampledInput) -> f64 {
+        input.step_s / f64::from(self.rk4_substeps.max(1))
     }
 
     /// Check the settings and that the input has two samples at least.

@@ -28,6 +28,7 @@ mod road_iri;
 mod road_options;
 mod road_psd;
 mod road_tracks;
+mod solver_stability;
 mod solvers;
 mod sweep;
 mod sweep_scale;
