@@ -212,5 +212,8 @@ fn print(out: &mut Out, r: &SpectralResult) -> Result<()> {
     }
     writeln!(out)?;
     writeln!(out, "not given here: {TIME_DOMAIN_ONLY_NOTE}")?;
+    for w in &r.warnings {
+        writeln!(out, "warning: {w}")?;
+    }
     Ok(())
 }

@@ -143,5 +143,8 @@ fn print(out: &mut Out, r: &RoadFitResult) -> Result<()> {
         s.dlc_rear,
         1e3 * s.road_rms_m
     )?;
+    for w in &r.warnings {
+        writeln!(out, "warning: {w}")?;
+    }
     Ok(())
 }

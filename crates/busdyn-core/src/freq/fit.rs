@@ -180,6 +180,9 @@ pub struct RoadFitResult {
     pub rms_log_residual: f64,
     /// Every spectral figure on the fitted road.
     pub response: SpectralResult,
+    /// The fitted road's warnings (the spectral response's: an axle whose tyre lifts off so
+    /// often that the linear model, and so the fit, no longer holds).
+    pub warnings: Vec<String>,
     /// Settings used.
     pub config: RoadFitConfig,
 }
@@ -287,6 +290,7 @@ pub fn fit_road(
         at_bound,
         residuals,
         rms_log_residual,
+        warnings: response.warnings.clone(),
         response,
         config: *config,
     })

@@ -26,6 +26,22 @@ use crate::run::validate_speed_kmh;
 /// Lowest damping ratio a mode may have for a stationary response to exist.
 pub const MIN_DAMPING_RATIO: f64 = 1e-6;
 
+/// Probability of a dynamic tyre load beyond the static one above which the spectral route
+/// warns: the wheel then leaves the road often enough that the linear model (a tyre that
+/// pulls on the road) no longer holds.
+pub const LIFT_OFF_WARN_PROBABILITY: f64 = 1e-3;
+
+/// Probability that a Gaussian dynamic tyre load of dynamic load coefficient `dlc` (σ/Z_st)
+/// exceeds the static load downwards — that the total load Z_st + Z_dyn falls below zero and
+/// the tyre lifts off: `P = Φ(−1/DLC) = erfc(1/(√2·DLC))/2` (0 for DLC = 0).
+pub fn lift_off_probability(dlc: f64) -> f64 {
+    if dlc > 0.0 {
+        0.5 * libm::erfc(1.0 / (std::f64::consts::SQRT_2 * dlc))
+    } else {
+        0.0
+    }
+}
+
 /// What the spectral route cannot give, and why (for sweep outputs and messages).
 pub const TIME_DOMAIN_ONLY_NOTE: &str = "crest factors (CF), MTVV, VDV, spatial damage and \
     contact-loss figures depend on peaks and transients and need the time domain; the spectral \
@@ -133,6 +149,12 @@ pub struct SpectralResult {
     pub rel_error_estimate: f64,
     /// True when the FRFs came from the modal route (false: direct-solve fallback).
     pub modal: bool,
+    /// Gaussian probability that the dynamic tyre load exceeds the static one (the tyre lifts
+    /// off), [front, rear] ([`lift_off_probability`] of each axle's DLC).
+    pub lift_off_probability: [f64; 2],
+    /// What a user must know about these figures: the axles whose lift-off probability is
+    /// above [`LIFT_OFF_WARN_PROBABILITY`], where the linear model no longer holds.
+    pub warnings: Vec<String>,
 }
 
 /// The quantities a [`SpectralResult`] can be asked for by name (road fit targets): the JSON
@@ -385,6 +407,22 @@ impl SpectralModel {
         let dlc_rear = load_rear / self.static_loads[1];
         let eisenmann = |s: f64| 1.0 + 6.0 * s * s + 3.0 * s.powi(4);
         let (f_lo, f_hi) = road.band_hz(self.speed_m_s);
+        let lift_off = [dlc_front, dlc_rear].map(lift_off_probability);
+        let warnings = ["front", "rear"]
+            .iter()
+            .zip([dlc_front, dlc_rear])
+            .zip(lift_off)
+            .filter(|(_, p)| *p > LIFT_OFF_WARN_PROBABILITY)
+            .map(|((axle, dlc), p)| {
+                format!(
+                    "{axle} tyre: DLC {dlc:.3} gives a Gaussian probability {p:.2e} that the \
+                     dynamic load exceeds the static one (the tyre lifts off), above \
+                     {LIFT_OFF_WARN_PROBABILITY:e}: the linear model no longer holds on this road \
+                     and these figures are not the vehicle's (simulate with tyre lift-off in a \
+                     [nonlinear] table)"
+                )
+            })
+            .collect();
         Ok(SpectralResult {
             speed_kmh: self.speed_kmh,
             road: *road,
@@ -407,6 +445,8 @@ impl SpectralModel {
             grid_points: self.grid.len(),
             rel_error_estimate: rel_err,
             modal: self.modal,
+            lift_off_probability: lift_off,
+            warnings,
         })
     }
 

@@ -372,3 +372,79 @@ fn spectral_refuses_undamped_models_bad_roads_and_other_bands() {
     assert!(rel(b.aw_m_s2, 2.0 * a.aw_m_s2) < 1e-12);
     assert!(rel(b.dlc_rear, 2.0 * a.dlc_rear) < 1e-12);
 }
+
+#[test]
+fn lift_off_probability_is_the_gaussian_tail_beyond_the_static_load() {
+    use busdyn_core::freq::spectral::lift_off_probability;
+    // P(Z_dyn < −Z_st) = Φ(−1/DLC); standard normal table: Φ(−2) = 0.0227501, Φ(−1) = 0.1586553,
+    // Φ(−3) = 0.0013499, Φ(−5) = 2.8665e-7.
+    for (dlc, p) in [
+        (0.5, 0.022_750_131_948_179),
+        (1.0, 0.158_655_253_931_457),
+        (1.0 / 3.0, 0.001_349_898_031_630),
+        (0.2, 2.866_515_718_791_9e-7),
+    ] {
+        let got = lift_off_probability(dlc);
+        assert!(rel(got, p) < 1e-9, "DLC {dlc}: {got} vs {p}");
+    }
+    assert_eq!(lift_off_probability(0.0), 0.0);
+    // A very rough road: the tail tends to one half.
+    assert!((lift_off_probability(1e6) - 0.5).abs() < 1e-6);
+}
+
+#[test]
+fn spectral_route_warns_where_the_linear_model_no_longer_holds() {
+    // The example: class E at 80 km/h gives DLC 0.71 (P ≈ 8 %) with a comfort label.
+    let e = evaluate(
+        &BusParams::ik301(),
+        &SpectralRoad::class(RoadClass::E),
+        80.0,
+    )
+    .unwrap();
+    assert!(e.dlc_front > 0.6, "{}", e.dlc_front);
+    assert_eq!(e.warnings.len(), 2, "{:?}", e.warnings);
+    assert!(
+        e.warnings[0].starts_with("front tyre") && e.warnings[1].starts_with("rear tyre"),
+        "{:?}",
+        e.warnings
+    );
+    assert!(e.warnings[0].contains("linear model no longer holds"));
+    let json = serde_json::to_value(&e).unwrap();
+    assert_eq!(json["warnings"].as_array().unwrap().len(), 2);
+    assert!(json["lift_off_probability"][0].as_f64().unwrap() > 0.05);
+    // Class C: DLC 0.18, P = Φ(−5.6) ≈ 1e-8: no warning.
+    let c = evaluate(
+        &BusParams::ik301(),
+        &SpectralRoad::class(RoadClass::C),
+        80.0,
+    )
+    .unwrap();
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    assert!(c.lift_off_probability[0] < 1e-6);
+}
+
+#[test]
+fn road_fit_to_an_impossible_dlc_is_not_reported_without_the_warning() {
+    use busdyn_core::freq::{RoadFitConfig, fit_road, parse_targets};
+    let r = fit_road(
+        &BusParams::ik301(),
+        &parse_targets("dlc_front=5").unwrap(),
+        &RoadFitConfig::default(),
+    )
+    .unwrap();
+    assert!(r.rms_log_residual < 1e-6);
+    assert!(
+        r.warnings.iter().any(|w| w.starts_with("front tyre")),
+        "{:?}",
+        r.warnings
+    );
+    assert_eq!(r.warnings, r.response.warnings);
+    // The paper's nominal figures fit a good road without a warning.
+    let ok = fit_road(
+        &BusParams::ik301(),
+        &parse_targets("aw=0.418,dlc_front=0.074,dlc_rear=0.070").unwrap(),
+        &RoadFitConfig::default(),
+    )
+    .unwrap();
+    assert!(ok.warnings.is_empty(), "{:?}", ok.warnings);
+}
