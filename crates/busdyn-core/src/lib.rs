@@ -20,7 +20,8 @@
 //! 2. `io`: file plumbing (bounded reads, atomic writes, keyed TOML/JSON, CSV tables).
 //! 3. `metrics`: ISO 2631-1 comfort, road load and statistics of sampled signals.
 //! 4. `road`: profiles, their synthesis, filters, analysis and file formats.
-//! 5. `params`, `model`, `nonlinear`: the bus and its equations of motion.
+//! 5. `params`, `model`, `eigen`, `nonlinear`: the bus, its equations of motion and the
+//!    eigen-decomposition of its state matrix (faer).
 //! 6. `excitation`, `block`, `solver`, `energy`, `run`: one run in the time domain.
 //! 7. `vehicle`: a bus with its nonlinear settings, loaded from one file.
 //! 8. `run_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs and of the model.
@@ -30,6 +31,7 @@
 pub mod assess;
 pub(crate) mod block;
 pub mod defaults;
+pub mod eigen;
 pub mod energy;
 pub mod error;
 pub mod excitation;

@@ -10,7 +10,7 @@
 //! - [`spectral`]: output PSDs and r.m.s. values (a_w, DLC, suspension travel), fast per case;
 //! - [`fit`]: the ISO 8608 road (Gd(n0), w) that best matches target responses.
 
-pub mod eigen;
+pub use crate::eigen;
 pub mod fit;
 pub mod frf;
 pub mod grid;

@@ -8,17 +8,6 @@ use super::source_scan::{
 /// Most lines of one function, from its `fn` line to its closing brace.
 const MAX_LINES: usize = 150;
 
-/// Functions over the limit that are being split on another branch, as `crate/src path::name`;
-/// skipped until that branch is merged (then this list goes).
-const BEING_SPLIT: &[&str] = &[
-    // split on branch h-cli21
-    "busdyn-report/src/overlays.rs::line_figures",
-    // split on branch h-cli21
-    "busdyn-report/src/run_figures.rs::run_figures",
-    // split on branch h-cli21
-    "busdyn-report/src/study.rs::build_report",
-];
-
 /// `(name, first line, lines)` of every `fn` with a body in `text`, outside test modules.
 fn functions(text: &str) -> Vec<(String, usize, usize)> {
     let code = code_only(text);
@@ -77,8 +66,7 @@ fn no_function_is_longer_than_the_limit() {
         for rel in rust_files(&dir.join("src")) {
             let text = std::fs::read_to_string(dir.join("src").join(&rel)).expect("source");
             for (name, line, len) in functions(&text) {
-                let id = format!("{krate}/src/{rel}::{name}");
-                if len > MAX_LINES && !BEING_SPLIT.contains(&id.as_str()) {
+                if len > MAX_LINES {
                     long.push(format!(
                         "crates/{krate}/src/{rel}:{line}: fn {name} is {len} lines"
                     ));

@@ -9,14 +9,6 @@ use super::source_scan::{
     code_only, crates_dir, ident_at, line_at, matching_close, rust_files, word_starts,
 };
 
-/// CLI imports that close a cycle today and are broken on another branch; each is skipped by
-/// the cycle check until that branch is merged (then this list goes).
-const CLI_EDGES_BEING_SPLIT: &[(&str, &str)] = &[
-    // split on branch h-cli21 (sweep_cmd/ folder: SweepArgs, GRID_PRINTED_MAX, print_row_table)
-    ("sweep_replicates", "sweep_cmd"),
-    ("sweep_spectral", "sweep_cmd"),
-];
-
 fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
@@ -309,9 +301,6 @@ fn cli_modules_import_one_another_without_a_cycle() {
             continue;
         };
         for (line, target) in imports(&rel, &read(&src.join(&rel))) {
-            if CLI_EDGES_BEING_SPLIT.contains(&(own.as_str(), target.as_str())) {
-                continue;
-            }
             edges
                 .entry((own.clone(), target))
                 .or_insert_with(|| format!("src/{rel}:{line}"));

@@ -32,6 +32,7 @@ mod road_options;
 mod road_psd;
 mod road_tracks;
 mod run_metrics;
+mod solver_stability;
 mod solvers;
 mod source_scan;
 mod sweep;
