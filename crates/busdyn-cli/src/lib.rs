@@ -5,7 +5,8 @@
 //!
 //! Exit codes: 0 success (also when the reader of standard output went away: the rest of the
 //! output is dropped quietly and the files asked for are still written), 2 an error (the
-//! message on standard error), 130 interrupted by [`interrupt`] (Ctrl-C).
+//! message on standard error), 130 interrupted by [`interrupt`] (Ctrl-C, SIGTERM or SIGHUP:
+//! the command stops at its next check and leaves no partial output file).
 
 mod args;
 mod assess_cmd;
@@ -30,7 +31,7 @@ mod validate_cmd;
 
 use std::ffi::OsString;
 use std::io::Write;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 use busdyn_core::BusdynError;
 use clap::{Parser, Subcommand};
@@ -42,17 +43,16 @@ pub const EXIT_INTERRUPTED: i32 = 130;
 /// Exit code of a command that failed.
 pub const EXIT_ERROR: i32 = 2;
 
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-/// Ask the running command to stop (what Ctrl-C does): a sweep skips the cases not yet
-/// started, temporary files are removed, and [`run`] returns [`EXIT_INTERRUPTED`].
+/// Ask the running command to stop (what Ctrl-C and SIGTERM do): every long loop of the core
+/// ends at its next check ([`busdyn_core::cancel`]), temporary files are removed, and [`run`]
+/// returns [`EXIT_INTERRUPTED`].
 pub fn interrupt() {
-    INTERRUPTED.store(true, Ordering::SeqCst);
+    busdyn_core::cancel::request();
 }
 
 /// The flag [`interrupt`] sets, for the core's long loops.
 pub(crate) fn interrupt_flag() -> &'static AtomicBool {
-    &INTERRUPTED
+    busdyn_core::cancel::flag()
 }
 
 /// Bus suspension vs ride comfort (ISO 2631-1), dynamic road loads and road damage.
@@ -112,7 +112,7 @@ where
     I: IntoIterator<Item = T>,
     T: Into<OsString> + Clone,
 {
-    INTERRUPTED.store(false, Ordering::SeqCst);
+    busdyn_core::cancel::clear();
     let args: Vec<OsString> = args.into_iter().map(Into::into).collect();
     // The command as typed, for the provenance of `busdyn report`.
     let command_line = command_line(&args);
@@ -144,7 +144,16 @@ where
     };
     let flushed = out.flush();
     let mut stderr = std::io::stderr();
-    match result.and(flushed) {
+    let result = result.and(flushed);
+    // Whatever a stopped loop's error became on its way up (a sweep case's error, a reader's),
+    // the command was interrupted; the request ends with the command.
+    let interrupted = busdyn_core::cancel::requested();
+    busdyn_core::cancel::clear();
+    match result {
+        Err(e) if interrupted && !matches!(e, BusdynError::Interrupted { .. }) => {
+            let _ = writeln!(stderr, "busdyn: interrupted");
+            EXIT_INTERRUPTED
+        }
         Ok(()) => 0,
         // An output named as a pipe (`--out /dev/stdout | head`) whose reader stopped ends as
         // standard output does: quietly.

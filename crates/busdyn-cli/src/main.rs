@@ -9,8 +9,8 @@ use std::process::ExitCode;
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 fn main() -> ExitCode {
-    // Ctrl-C asks the command to stop cleanly (temporary files removed, exit code 130); a
-    // second Ctrl-C while it winds down is left to the default handler's successor, this one.
+    // Ctrl-C, SIGTERM and SIGHUP (ctrlc's `termination` feature) ask the command to stop
+    // cleanly (temporary files removed, exit code 130).
     let _ = ctrlc::set_handler(busdyn_cli::interrupt);
     let code = busdyn_cli::run(std::env::args_os());
     ExitCode::from(u8::try_from(code).unwrap_or(1))

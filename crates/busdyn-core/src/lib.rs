@@ -11,6 +11,7 @@
 pub mod assess;
 pub mod assessment;
 pub(crate) mod block;
+pub mod cancel;
 pub mod defaults;
 pub mod energy;
 pub mod error;

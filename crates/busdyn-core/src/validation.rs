@@ -267,6 +267,7 @@ pub fn compare(sim: &Simulation, records: &[MeasuredRecord]) -> Result<Validatio
     let out = records
         .iter()
         .map(|rec| {
+            crate::cancel::check("validation")?;
             let simulated = r.column(rec.quantity.column()).ok_or_else(|| {
                 BusdynError::invalid(
                     "simulation column",

@@ -49,7 +49,7 @@ pub fn assess<'py>(
     scenario: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = scenario_of(kind, scenario)?;
-    let a = py.detach(move || core_assess(&s)).py()?;
+    let a = crate::convert::detach(py, move || core_assess(&s)).py()?;
     to_py(py, &a)
 }
 

@@ -3,6 +3,8 @@
 //! stay interruptible by Ctrl-C, numpy arrays in (any numeric dtype, any strides, checked for
 //! shape and finiteness) and out.
 
+use std::cell::RefCell;
+use std::rc::Rc;
 use std::time::Duration;
 
 use busdyn_core::BusdynError as CoreError;
@@ -200,6 +202,35 @@ pub fn interruptible<T: Send>(
     })
 }
 
+/// Run `work` with the GIL released (as `py.detach`), stoppable by Ctrl-C: the core's long
+/// loops check for a stop ([`busdyn_core::cancel`]) and, on this thread, ask Python for pending
+/// signals at most every [`busdyn_core::cancel::POLL_INTERVAL`]. A signal stops `work` at its
+/// next check and its exception (`KeyboardInterrupt`) is returned instead of the value
+/// (`.py()` turns a detached core result into the call's result).
+pub fn detach<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> Detached<T> {
+    let (value, signal) = py.detach(|| {
+        let signal: Rc<RefCell<Option<PyErr>>> = Rc::default();
+        let seen = Rc::clone(&signal);
+        let poll = move || match Python::attach(|py| py.check_signals()) {
+            Ok(()) => false,
+            Err(e) => {
+                *seen.borrow_mut() = Some(e);
+                true
+            }
+        };
+        let value = busdyn_core::cancel::watched(poll, work);
+        let signal = signal.borrow_mut().take();
+        (value, signal)
+    });
+    Detached(match signal {
+        Some(e) => Err(e),
+        None => Ok(value),
+    })
+}
+
+/// The value of a [`detach`]ed call, or the exception of the signal that stopped it.
+pub struct Detached<T>(pub PyResult<T>);
+
 /// A `busdyn.BusdynError` with `name = value: allowed`, the core's wording for a bad value.
 pub fn invalid(name: &str, value: impl ToString, allowed: &str) -> PyErr {
     core_err(CoreError::invalid(name, value, allowed))
@@ -214,6 +245,13 @@ pub trait CoreResult<T> {
 impl<T> CoreResult<T> for busdyn_core::Result<T> {
     fn py(self) -> PyResult<T> {
         self.map_err(core_err)
+    }
+}
+
+/// The value of a [`detach`]ed core call: its signal's exception, or its own result.
+impl<T> CoreResult<T> for Detached<busdyn_core::Result<T>> {
+    fn py(self) -> PyResult<T> {
+        self.0?.map_err(core_err)
     }
 }
 

@@ -99,7 +99,7 @@ pub fn frf<'py>(
     let p = PyParams::from_arg(params)?;
     let n = int_in(points, "points", 2, 1_000_000)? as usize;
     let f = log_frequencies(f_min_hz, f_max_hz, n).py()?;
-    let r = py.detach(|| core_frf(&p, speed_kmh, &f)).py()?;
+    let r = crate::convert::detach(py, || core_frf(&p, speed_kmh, &f)).py()?;
     to_py(py, &r)
 }
 
@@ -169,7 +169,7 @@ pub fn fit_road<'py>(
         fixed_waviness: fix_waviness,
         ..RoadFitConfig::default()
     };
-    let r = py.detach(|| core_fit_road(&p, &t, &config)).py()?;
+    let r = crate::convert::detach(py, || core_fit_road(&p, &t, &config)).py()?;
     to_py(py, &r)
 }
 
@@ -312,7 +312,7 @@ pub fn recommend<'py>(
         include_travel: travel,
     };
     // On the calling thread (a full-size stack for the modal analyses), GIL released.
-    let rec = py.detach(|| core_recommend(&points, &config)).py()?;
+    let rec = crate::convert::detach(py, || core_recommend(&points, &config)).py()?;
     let d = to_py(py, &rec)?;
     let dict = d.cast::<PyDict>()?;
     dict.set_item("method", method.as_str())?;

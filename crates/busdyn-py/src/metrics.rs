@@ -60,8 +60,8 @@ pub fn weighting<'py>(
     let x = vec_f64(signal, "signal")?;
     let w = weighting_of(weighting)?;
     let out = match method {
-        "filter" => py.detach(move || weight(&x, fs, w)),
-        "fft" => py.detach(move || freq_domain::weight_freq(&x, fs, w)),
+        "filter" => crate::convert::detach(py, move || weight(&x, fs, w)),
+        "fft" => crate::convert::detach(py, move || freq_domain::weight_freq(&x, fs, w)),
         other => return Err(invalid("weighting method", other, "\"filter\" or \"fft\"")),
     }
     .py()?;
@@ -146,7 +146,7 @@ pub fn comfort<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let x = vec_f64(signal, "signal")?;
     let w = weighting_of(weighting)?;
-    let m = py.detach(move || ComfortMetrics::compute(&x, fs, w)).py()?;
+    let m = crate::convert::detach(py, move || ComfortMetrics::compute(&x, fs, w)).py()?;
     to_py(py, &m)
 }
 
@@ -298,7 +298,7 @@ pub fn welch<'py>(
         },
         detrend: detrend.parse::<Detrend>().py()?,
     };
-    let psd = py.detach(move || core_welch(&v, fs, &cfg)).py()?;
+    let psd = crate::convert::detach(py, move || core_welch(&v, fs, &cfg)).py()?;
     Ok((
         PyArray1::from_vec(py, psd.freq_hz),
         PyArray1::from_vec(py, psd.density),
@@ -347,7 +347,7 @@ pub fn spatial_damage(
 ) -> PyResult<f64> {
     let f = vec_f64(front, "front")?;
     let r = vec_f64(rear, "rear")?;
-    py.detach(move || {
+    crate::convert::detach(py, move || {
         road_load::spatial_damage_percentile(&f, front_static, &r, rear_static, dt, delay, n, q)
     })
     .py()

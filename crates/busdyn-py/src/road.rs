@@ -48,7 +48,7 @@ impl PyRoad {
     /// The PSD of the profile on its uniform grid (as `busdyn road psd`), GIL released.
     fn road_psd(&self, py: Python<'_>) -> PyResult<RoadPsd> {
         let p = std::sync::Arc::clone(&self.inner.profile);
-        py.detach(move || {
+        crate::convert::detach(py, move || {
             let (u, _) = p.on_uniform_grid()?;
             RoadPsd::of_profile(&u)
         })
@@ -73,7 +73,7 @@ impl PyRoad {
     /// Read a profile file, CSV or text ERD (chosen by content).
     #[staticmethod]
     fn from_file(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        let p = py.detach(move || Profile::from_path(&path)).py()?;
+        let p = crate::convert::detach(py, move || Profile::from_path(&path)).py()?;
         Ok(Self::wrap(Road::fixed(p)))
     }
 
@@ -149,7 +149,7 @@ impl PyRoad {
             track_width_m: track_width,
             ..Default::default()
         };
-        let r = py.detach(move || opts.build()).py()?;
+        let r = crate::convert::detach(py, move || opts.build()).py()?;
         Ok(Self::wrap(r))
     }
 
@@ -170,7 +170,9 @@ impl PyRoad {
             long_m: long,
         };
         let r = self.inner.clone();
-        Ok(Self::wrap(py.detach(move || r.with_bandpass(f)).py()?))
+        Ok(Self::wrap(
+            crate::convert::detach(py, move || r.with_bandpass(f)).py()?,
+        ))
     }
 
     /// This road through the wavelength filter of `kind` (see `ProfileFilter::of_kind`: lowpass,
@@ -200,14 +202,16 @@ impl PyRoad {
             .map(|o| o as u32);
         let f = ProfileFilter::of_kind(kind, short, long, order, contact_length).py()?;
         let r = self.inner.clone();
-        Ok(Self::wrap(py.detach(move || r.with_filter(f)).py()?))
+        Ok(Self::wrap(
+            crate::convert::detach(py, move || r.with_filter(f)).py()?,
+        ))
     }
 
     /// The summary `busdyn road info --json` writes (length, IRI, segments, ISO 8608 fit and
     /// class, notes), IRI per segment of `segment_m` m if given.
     fn info<'py>(&self, py: Python<'py>, segment_m: Option<f64>) -> PyResult<Bound<'py, PyAny>> {
         let p = std::sync::Arc::clone(&self.inner.profile);
-        let info = py.detach(move || RoadInfo::of(&p, segment_m)).py()?;
+        let info = crate::convert::detach(py, move || RoadInfo::of(&p, segment_m)).py()?;
         to_py(py, &info)
     }
 
@@ -215,12 +219,11 @@ impl PyRoad {
     /// segment of `segment_m` m if given; on the uniform grid `info` uses.
     fn iri<'py>(&self, py: Python<'py>, segment_m: Option<f64>) -> PyResult<Bound<'py, PyAny>> {
         let p = std::sync::Arc::clone(&self.inner.profile);
-        let iri = py
-            .detach(move || {
-                let (u, _) = p.on_uniform_grid()?;
-                ProfileIri::of(&u, segment_m)
-            })
-            .py()?;
+        let iri = crate::convert::detach(py, move || {
+            let (u, _) = p.on_uniform_grid()?;
+            ProfileIri::of(&u, segment_m)
+        })
+        .py()?;
         to_py(py, &iri)
     }
 

@@ -89,9 +89,7 @@ pub fn simulate(
         front_start,
     )?;
     let road_description = road.describe();
-    let run = py
-        .detach(move || integrate(&p, &nl, &road.profile, &run))
-        .py()?;
+    let run = crate::convert::detach(py, move || integrate(&p, &nl, &road.profile, &run)).py()?;
     Ok(PySimulation::new(run, road_description))
 }
 

@@ -71,9 +71,10 @@ fn record(i: usize, obj: &Bound<'_, PyAny>) -> PyResult<MeasuredRecord> {
                     "only with values (a file names itself)",
                 ));
             }
-            obj.py()
-                .detach(move || MeasuredRecord::from_csv(&path, &column, fs, quantity))
-                .py()
+            crate::convert::detach(obj.py(), move || {
+                MeasuredRecord::from_csv(&path, &column, fs, quantity)
+            })
+            .py()
         }
         (None, Some(v)) => {
             if get("column")?.is_some() {
@@ -155,12 +156,11 @@ pub fn validate<'py>(
         atol,
         front_start,
     )?;
-    let report = py
-        .detach(move || {
-            let sim = core_simulate(&p, &road.profile, &run)?;
-            ValidationReport::of(&road.describe(), &sim, &recs)
-        })
-        .py()?;
+    let report = crate::convert::detach(py, move || {
+        let sim = core_simulate(&p, &road.profile, &run)?;
+        ValidationReport::of(&road.describe(), &sim, &recs)
+    })
+    .py()?;
     let out = to_py(py, &report)?;
     // The PSDs as numpy arrays (the JSON's lists).
     let list = out.get_item("records")?;

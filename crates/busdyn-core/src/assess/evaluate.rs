@@ -47,6 +47,7 @@ pub fn assess(scenario: &Scenario) -> Result<Assessment> {
     };
     let mut loads = Vec::with_capacity(s.cases.len());
     for (i, case) in s.cases.iter().enumerate() {
+        crate::cancel::check("assessment")?;
         let p = s.case_params(i)?;
         let l = match (&case.loads, &road) {
             (Some(given), _) => given_loads(given, &p, standards, n),

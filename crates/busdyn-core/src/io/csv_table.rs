@@ -18,6 +18,7 @@ pub(crate) struct CsvTable<R: Read> {
     rdr: csv::Reader<NonBlank<R>>,
     rec: StringRecord,
     line: usize,
+    rows: usize,
 }
 
 /// Read the header of a CSV source; `expected` describes the header for error messages.
@@ -30,6 +31,7 @@ pub(crate) fn read_table<R: Read>(reader: R, source: &str, expected: &str) -> Re
         .from_reader(NonBlank {
             inner: reader,
             seen_text: false,
+            line_bytes: 0,
         });
     let mut t = CsvTable {
         names: Vec::new(),
@@ -37,6 +39,7 @@ pub(crate) fn read_table<R: Read>(reader: R, source: &str, expected: &str) -> Re
         rdr,
         rec: StringRecord::new(),
         line: 0,
+        rows: 0,
     };
     if t.advance(source)? {
         t.names = t.rec.iter().map(str::to_string).collect();
@@ -71,6 +74,10 @@ impl<R: Read> CsvTable<R> {
     /// Moves to the next non-blank row; false at the end.
     fn advance(&mut self, source: &str) -> Result<bool> {
         loop {
+            self.rows += 1;
+            if self.rows.is_multiple_of(crate::cancel::CHECK_EVERY) {
+                crate::cancel::check(&format!("reading {source}"))?;
+            }
             let more = self.rdr.read_record(&mut self.rec).map_err(|e| {
                 BusdynError::file(
                     source,
@@ -142,17 +149,32 @@ impl<R: Read> CsvTable<R> {
 }
 
 /// Passes bytes through and notes whether any was not whitespace (to tell an empty file from
-/// one holding only comments).
+/// one holding only comments); fails on a line longer than [`crate::io::MAX_LINE_BYTES`] as it
+/// comes through, before the CSV reader's record grows past it.
 struct NonBlank<R> {
     inner: R,
     seen_text: bool,
+    /// Bytes since the last line break.
+    line_bytes: usize,
 }
 
 impl<R: Read> Read for NonBlank<R> {
     fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
         let n = self.inner.read(buf)?;
+        let got = &buf[..n];
         if !self.seen_text {
-            self.seen_text = buf[..n].iter().any(|b| !b.is_ascii_whitespace());
+            self.seen_text = got.iter().any(|b| !b.is_ascii_whitespace());
+        }
+        self.line_bytes = match got.iter().rposition(|&b| b == b'\n') {
+            Some(i) => n - i - 1,
+            None => self.line_bytes + n,
+        };
+        let cap = crate::io::MAX_LINE_BYTES;
+        if self.line_bytes > cap {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                format!("a line longer than {cap} bytes"),
+            ));
         }
         Ok(n)
     }

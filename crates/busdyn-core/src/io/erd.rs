@@ -25,7 +25,7 @@
 //! at 0; other readers ignore it as an unknown keyword.
 
 use std::fmt::Write as _;
-use std::io::BufRead;
+use std::io::{BufRead, Read};
 
 use serde::{Deserialize, Serialize};
 
@@ -527,14 +527,27 @@ struct Lines<'a, R: BufRead> {
 impl<R: BufRead> Lines<'_, R> {
     fn next(&mut self) -> Result<Option<String>> {
         self.buf.clear();
-        let n = self
-            .reader
+        if (self.line + 1).is_multiple_of(crate::cancel::CHECK_EVERY) {
+            crate::cancel::check(&format!("reading {}", self.source))?;
+        }
+        // One byte past the cap tells a line at the cap from a longer one, which is refused
+        // before its buffer grows any further.
+        let cap = crate::io::MAX_LINE_BYTES;
+        let n = (&mut *self.reader)
+            .take(cap as u64 + 1)
             .read_until(b'\n', &mut self.buf)
             .map_err(|e| crate::io::io_error("read", self.source.as_ref(), &e))?;
         if n == 0 {
             return Ok(None);
         }
         self.line += 1;
+        if n > cap {
+            return Err(BusdynError::file(
+                self.source,
+                self.line,
+                format!("line longer than {cap} bytes (is this a text ERD file?)"),
+            ));
+        }
         while matches!(self.buf.last(), Some(b'\n' | b'\r')) {
             self.buf.pop();
         }

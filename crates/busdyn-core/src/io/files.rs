@@ -78,6 +78,11 @@ fn refuse_input(path: &Path, target: &Path) -> Result<()> {
 /// Largest input file busdyn reads, bytes (1 GiB: a 10^7-point road CSV is about 300 MB).
 pub const MAX_INPUT_BYTES: u64 = 1 << 30;
 
+/// Longest line busdyn reads from a text input, bytes (4 MiB: a header of 100 000 columns fits
+/// with room to spare); a longer line is refused as it is read, so an endless line never grows
+/// a buffer past it.
+pub const MAX_LINE_BYTES: usize = 4 << 20;
+
 /// The error for an I/O failure on `path`.
 pub fn io_error(action: &str, path: &Path, e: &std::io::Error) -> BusdynError {
     BusdynError::Io {
@@ -318,6 +323,9 @@ pub fn write_file(path: &Path, fill: impl FnOnce(&mut dyn Write) -> Result<()>) 
     tmp.as_file()
         .sync_all()
         .map_err(|e| io_error("write", path, &e))?;
+    // A command stopped while it wrote leaves no file of it behind (the temporary one is
+    // removed as it drops), not even a complete one.
+    crate::cancel::check(&format!("writing {}", path.display()))?;
     tmp.persist(&target)
         .map_err(|e| io_error("write", path, &e.error))?;
     Ok(())

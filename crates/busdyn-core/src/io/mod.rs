@@ -17,8 +17,8 @@ pub use erd::{
     read_erd,
 };
 pub use files::{
-    InputScope, MAX_INPUT_BYTES, check_distinct_outputs, io_error, read_bytes, read_text,
-    write_bytes, write_err, write_file,
+    InputScope, MAX_INPUT_BYTES, MAX_LINE_BYTES, check_distinct_outputs, io_error, read_bytes,
+    read_text, write_bytes, write_err, write_file,
 };
 pub use road_csv::{profile_from_csv_reader, profile_from_csv_str, profile_to_csv_string};
 pub use road_file::{MAX_PROFILE_FILE_BYTES, ProfileFormat, profile_from_reader, write_profile};

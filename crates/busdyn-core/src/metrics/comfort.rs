@@ -343,6 +343,8 @@ impl ComfortMetrics {
             peak_abs = peak_abs.max(v.abs());
             exp_ms.push(v);
         });
+        // Between passes over a record of any length.
+        crate::cancel::check(&what)?;
         // Both records are checked once here; the figures below read them unchecked.
         if !finite {
             validate::finite(&format!("{what} (weighted signal)"), &weighted)?;

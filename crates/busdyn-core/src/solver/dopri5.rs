@@ -124,6 +124,7 @@ impl Dopri5 {
         let mut h = big_h;
         out(0, &x);
         for k in 0..input.len() - 1 {
+            crate::cancel::check("dopri5 integration")?;
             let u0 = input.samples[k];
             let r = input.rate(k);
             let f = |tau: f64, y: &State| model.rhs(y, &(u0 + r * tau), &r);
@@ -151,9 +152,13 @@ impl Dopri5 {
             let mut tau = 0.0;
             let (mut k1, mut regime) = f_reg(0.0, &x);
             stats.rhs_evaluations += 1;
-            let mut steps = 0;
+            let mut steps = 0u32;
             while tau < big_h {
                 steps += 1;
+                // Tight tolerances may take up to MAX_STEPS_PER_INTERVAL steps here.
+                if steps.is_multiple_of(1024) {
+                    crate::cancel::check("dopri5 integration")?;
+                }
                 if steps > MAX_STEPS_PER_INTERVAL {
                     return Err(BusdynError::Numerical {
                         what: "dopri5".into(),

@@ -11,6 +11,32 @@ use crate::model::{Input, Model, NU, NX, State};
 pub trait SampleSink<const N: usize> {
     /// The state `x` (physical coordinates) at sample `k`.
     fn sample(&mut self, k: usize, x: &SVector<f64, N>);
+
+    /// Whether the run should end before step `k` (a stop was requested, see
+    /// [`crate::cancel`]); the run then reports no further samples. Never, unless the sink
+    /// says otherwise.
+    #[inline(always)]
+    fn stop(&mut self, _k: usize) -> bool {
+        false
+    }
+}
+
+/// A sink that ends the run when a stop is requested (checked every
+/// [`crate::cancel::CHECK_EVERY`] samples).
+struct Cancellable<'a, F: ?Sized>(&'a mut F);
+
+impl<const N: usize, F: FnMut(usize, &SVector<f64, N>) + ?Sized> SampleSink<N>
+    for Cancellable<'_, F>
+{
+    #[inline(always)]
+    fn sample(&mut self, k: usize, x: &SVector<f64, N>) {
+        (self.0)(k, x)
+    }
+
+    #[inline(always)]
+    fn stop(&mut self, k: usize) -> bool {
+        k.is_multiple_of(crate::cancel::CHECK_EVERY) && crate::cancel::requested()
+    }
 }
 
 impl<const N: usize, F: FnMut(usize, &SVector<f64, N>) + ?Sized> SampleSink<N> for F {
@@ -148,6 +174,9 @@ impl<const N: usize, const M: usize> Foh<N, M> {
             return; // no sample, nothing to report
         };
         for k in 0..u.len().saturating_sub(1) {
+            if out.stop(k) {
+                return;
+            }
             let mut y = [0.0; N];
             for (col, &xj) in phi.iter().zip(&xs) {
                 for i in 0..N {
@@ -210,6 +239,9 @@ impl Foh<NX, NU> {
             return; // no sample, nothing to report
         };
         for k in 0..u.len().saturating_sub(1) {
+            if out.stop(k) {
+                return;
+            }
             let mut y: V12 = [_mm256_setzero_pd(); 3];
             for (col, &xj) in phi.iter().zip(&xs) {
                 let a = _mm256_set1_pd(xj);
@@ -270,7 +302,8 @@ impl Foh<NX, NU> {
                 format!("equal to the discretisation step {} s", self.step_s),
             ));
         }
-        self.run_best(&input.samples, x0, out);
+        self.run_best(&input.samples, x0, &mut Cancellable(out));
+        crate::cancel::check("exact integration")?;
         let steps = input.len().saturating_sub(1) as u64;
         Ok(SolverStats {
             rhs_evaluations: 0,

@@ -39,6 +39,8 @@ impl Rk4 {
         let mut x = *x0;
         out(0, &x);
         for k in 0..n - 1 {
+            // An interval is `m` steps of four evaluations: a check each costs nothing.
+            crate::cancel::check("rk4 integration")?;
             let u0 = input.samples[k];
             let r = input.rate(k);
             for j in 0..m {

@@ -1,0 +1,211 @@
+//! Issue 27, hardening round 2: every long loop stops on Ctrl-C or SIGTERM (exit 130, no file
+//! left behind, temporary or partial); outputs are exactly the files named, never a
+//! write-protected one, and a failure to write them (or help and version) is an error.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_busdyn"))
+}
+
+fn busdyn(args: &[&str]) -> Output {
+    bin().args(args).output().expect("run busdyn")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn files_in(d: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(d)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    v.sort();
+    v
+}
+
+/// Wait for `child` (a generous minute: a stop that never comes fails instead of hanging).
+fn wait_or_kill(mut child: Child, what: &str) -> Output {
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while Instant::now() < deadline {
+        if child.try_wait().unwrap().is_some() {
+            return child.wait_with_output().unwrap();
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let _ = child.kill();
+    let o = child.wait_with_output().unwrap();
+    panic!(
+        "{what}: still running a minute after the signal: {}",
+        text(&o.stderr)
+    );
+}
+
+/// Start `args` in `dir`, send `signal` after half a second, and check the command stopped as
+/// an interrupted command does: exit 130, "interrupted" on standard error, and of the files in
+/// `dir` only those of `keep` (its inputs).
+#[cfg(unix)]
+fn stops_on(signal: &str, args: &[&str], dir: &Path, keep: &[PathBuf]) {
+    let what = format!("{signal} {args:?}");
+    let child = bin()
+        .args(args)
+        .current_dir(dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(500));
+    let sent = Command::new("kill")
+        .args([signal, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success(), "{what}");
+    let o = wait_or_kill(child, &what);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{what}: {err}");
+    assert!(err.contains("interrupted"), "{what}: {err}");
+    assert!(!err.contains("panicked"), "{what}: {err}");
+    let mut expected = keep.to_vec();
+    expected.sort();
+    assert_eq!(files_in(dir), expected, "{what}: files left behind");
+}
+
+#[cfg(unix)]
+#[test]
+fn every_long_loop_stops_on_sigint_and_sigterm_leaving_no_file() {
+    for signal in ["-INT", "-TERM"] {
+        // The issue's examples: rk4 with 10^6 substeps (7·10^9 steps), a long dopri5 run, the
+        // simulation inside validate, a long assessment, a sweep writing its CSV.
+        let d = tempfile::tempdir().unwrap();
+        stops_on(
+            signal,
+            &[
+                "simulate",
+                "--solver",
+                "rk4",
+                "--substeps",
+                "1000000",
+                "--out",
+                "x.csv",
+            ],
+            d.path(),
+            &[],
+        );
+        stops_on(
+            signal,
+            &[
+                "simulate",
+                "--class",
+                "A",
+                "--length",
+                "50000",
+                "--duration",
+                "2000",
+                "--solver",
+                "dopri5",
+                "--rtol",
+                "1e-10",
+                "--atol",
+                "1e-12",
+                "--out",
+                "x.csv",
+            ],
+            d.path(),
+            &[],
+        );
+        stops_on(
+            signal,
+            &[
+                "sweep",
+                "--threads",
+                "2",
+                "--steps",
+                "300",
+                "--out",
+                "s.csv",
+            ],
+            d.path(),
+            &[],
+        );
+        // validate: a record of the nominal run, compared with a 7·10^8-step rk4 simulation.
+        let rec = d.path().join("rec.csv");
+        let o = busdyn(&["simulate", "--out", s(&rec)]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        stops_on(
+            signal,
+            &[
+                "validate",
+                "--measured",
+                "rec.csv",
+                "--quantity",
+                "driver",
+                "--solver",
+                "rk4",
+                "--substeps",
+                "100000",
+                "--json",
+                "v.json",
+            ],
+            d.path(),
+            std::slice::from_ref(&rec),
+        );
+        // assess: 32 cases simulated at dt = 10 µs (about a million samples each).
+        let toml = d.path().join("long.toml");
+        let example = busdyn(&["assess", "--example"]);
+        let mut scenario = text(&example.stdout).replace("dt_s = 0.001 ", "dt_s = 0.00001");
+        assert!(scenario.contains("dt_s = 0.00001"), "the example sets dt_s");
+        for i in 0..30 {
+            scenario.push_str(&format!("[[cases]]\nname = \"c{i}\"\npreset = \"ik301\"\n"));
+        }
+        std::fs::write(&toml, scenario).unwrap();
+        stops_on(
+            signal,
+            &["assess", "long.toml", "--json", "a.json"],
+            d.path(),
+            &[rec.clone(), toml.clone()],
+        );
+    }
+}
+
+/// `metrics` reading an endless record from a pipe stops while it reads.
+#[cfg(unix)]
+#[test]
+fn metrics_stops_while_it_reads_an_endless_pipe() {
+    use std::io::Write;
+    for signal in ["-INT", "-TERM"] {
+        let mut child = bin()
+            .args(["metrics", "/dev/stdin", "--column", "a", "--fs", "1000"])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut stdin = child.stdin.take().unwrap();
+        let feeder = std::thread::spawn(move || {
+            let rows = "0.125\n".repeat(10_000);
+            if stdin.write_all(b"a\n").is_err() {
+                return;
+            }
+            // Until the reader goes away.
+            while stdin.write_all(rows.as_bytes()).is_ok() {}
+        });
+        std::thread::sleep(Duration::from_millis(500));
+        let sent = Command::new("kill")
+            .args([signal, &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(sent.success());
+        let o = wait_or_kill(child, "metrics");
+        feeder.join().unwrap();
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(130), "{signal}: {err}");
+        assert!(err.contains("interrupted"), "{signal}: {err}");
+    }
+}

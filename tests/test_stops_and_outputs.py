@@ -1,0 +1,81 @@
+"""Issue 27: Ctrl-C stops every long call.
+
+The Ctrl-C tests run the call in a child interpreter and send it SIGINT with ``os.kill``, so
+the test process's own signal handling stays out of it; they wait generously (a minute) and
+check what happened, not how fast.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import busdyn
+
+CHILD = """
+import sys, busdyn
+{setup}
+print("ready", flush=True)
+try:
+    {call}
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("KeyboardInterrupt", flush=True)
+# The engine works again after the interrupt.
+print("after", busdyn.simulate(duration=1.0).metrics()["comfort"]["aw"] > 0, flush=True)
+"""
+
+
+def interrupted_child(call: str, setup: str = "") -> str:
+    """Run ``call`` in a child interpreter, SIGINT it half a second in, return its output."""
+    code = CHILD.format(setup=setup, call=call)
+    child = subprocess.Popen(
+        [sys.executable, "-c", code],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert child.stdout is not None
+    assert child.stdout.readline().strip() == "ready"
+    time.sleep(0.5)
+    os.kill(child.pid, signal.SIGINT)
+    try:
+        out, err = child.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        child.kill()
+        out, err = child.communicate()
+        pytest.fail(f"{call}: still running a minute after SIGINT: {err}")
+    assert child.returncode == 0, err
+    return out
+
+
+@pytest.mark.skipif(os.name != "posix", reason="needs POSIX signals")
+@pytest.mark.parametrize(
+    "setup, call",
+    [
+        # 7 000 intervals of 10^6 rk4 steps: hours without the check.
+        ("", "busdyn.simulate(solver='rk4', substeps=10**6)"),
+        # A long dopri5 run on a long generated road.
+        (
+            "road = busdyn.Road.iso8608('A', length=50000.0)",
+            "busdyn.simulate(road=road, duration=2000.0, solver='dopri5', rtol=1e-10, "
+            "atol=1e-12)",
+        ),
+        # The simulation inside validate (7 * 10^8 rk4 steps).
+        (
+            "run = busdyn.simulate()\n"
+            "rec = {'quantity': 'driver', 'values': run['acc_driver_m_s2'], 'fs': run.fs}",
+            "busdyn.validate([rec], solver='rk4', substeps=10**5)",
+        ),
+    ],
+)
+def test_ctrl_c_stops_a_long_call_with_keyboard_interrupt(setup: str, call: str) -> None:
+    out = interrupted_child(call, setup)
+    assert "KeyboardInterrupt" in out, out
+    assert "finished" not in out, out
+    assert "after True" in out, out
