@@ -1,4 +1,4 @@
-"""Issue 27: Ctrl-C stops every long call.
+"""Issue 27: Ctrl-C stops every long call, and no call writes over a file its inputs came from.
 
 The Ctrl-C tests run the call in a child interpreter and send it SIGINT with ``os.kill``, so
 the test process's own signal handling stays out of it; they wait generously (a minute) and
@@ -12,6 +12,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -79,3 +80,43 @@ def test_ctrl_c_stops_a_long_call_with_keyboard_interrupt(setup: str, call: str)
     assert "KeyboardInterrupt" in out, out
     assert "finished" not in out, out
     assert "after True" in out, out
+
+
+def test_a_call_never_writes_over_the_file_its_road_came_from(tmp_path: Path) -> None:
+    road_csv = tmp_path / "ok.csv"
+    busdyn.Road.iso8608("A", length=300.0).to_csv(str(road_csv))
+    before = road_csv.read_bytes()
+    road = busdyn.Road.from_file(str(road_csv))
+    # The issue's example, and the roads made from it, through every call that writes.
+    for r in [road, road.bandpass(), road.with_bump(0.01, 2.0, 50.0)]:
+        with pytest.raises(busdyn.BusdynError, match="inputs"):
+            busdyn.report(str(road_csv), road=r, steps=2)
+        with pytest.raises(busdyn.BusdynError, match="inputs"):
+            r.to_csv(str(road_csv))
+        with pytest.raises(busdyn.BusdynError, match="inputs"):
+            r.to_erd(str(road_csv), "t")
+        assert road_csv.read_bytes() == before
+    # Through a symbolic link too.
+    link = tmp_path / "link.csv"
+    link.symlink_to(road_csv)
+    with pytest.raises(busdyn.BusdynError, match="inputs"):
+        road.to_csv(str(link))
+    assert road_csv.read_bytes() == before
+    # Other files are written as before; a road made in memory writes anywhere.
+    other = tmp_path / "other.csv"
+    road.to_csv(str(other))
+    assert busdyn.Road.from_file(str(other)).length == road.length
+    busdyn.Road.iso8608("B", length=300.0).to_csv(str(other))
+    assert other.read_bytes() != before
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX permissions")
+def test_a_write_protected_file_is_not_replaced(tmp_path: Path) -> None:
+    ro = tmp_path / "ro.csv"
+    ro.write_text("keep me\n")
+    ro.chmod(0o444)
+    # Checked on the mode bits, so also when the tests run as root.
+    with pytest.raises(busdyn.BusdynError, match="write-protected"):
+        busdyn.Road.iso8608("A", length=300.0).to_csv(str(ro))
+    assert ro.read_text() == "keep me\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ro.csv"]

@@ -35,7 +35,8 @@ pub struct AssessArgs {
     /// Write the per-year table of every case and difference, with the bounds, as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub csv: Option<PathBuf>,
-    /// Draw IRI and cumulative ΔCO2 over the years per case, with their bounds, as SVG.
+    /// Draw IRI and cumulative ΔCO2 over the years per case, with their bounds: SVG for a .svg
+    /// name, PNG for .png (other names are refused).
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
 }
@@ -68,6 +69,9 @@ pub fn run(a: &AssessArgs, out: &mut Out) -> Result<()> {
         return crate::assess_table::print_defaults(out, &Scenario::defaults());
     }
     io::check_distinct_outputs(&a.outputs())?;
+    if let Some(path) = &a.plot {
+        busdyn_report::figure_format(path)?;
+    }
     let scenario = match &a.file {
         Some(path) => Scenario::from_path(path)?,
         None => Scenario::example(),
@@ -94,8 +98,7 @@ pub fn run(a: &AssessArgs, out: &mut Out) -> Result<()> {
         })?;
     }
     if let Some(path) = &a.plot {
-        let fig = crate::assess_plot::figure(&assessment)?;
-        io::write_bytes(path, fig.svg().as_bytes())?;
+        busdyn_report::write_figure_file(&crate::assess_plot::figure(&assessment)?, path)?;
     }
     crate::assess_table::print(out, &assessment, scenario.source(), secs)?;
     for (flag, path) in a.outputs() {

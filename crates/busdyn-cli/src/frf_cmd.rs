@@ -35,8 +35,8 @@ pub struct FrfArgs {
     /// Write frequency, |Wk| and magnitude and phase of every output as CSV.
     #[arg(long, short, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
-    /// Draw magnitude and phase of the driver, body, axle and tyre-load responses (SVG and a
-    /// PNG beside it).
+    /// Draw magnitude and phase of the driver, body, axle and tyre-load responses, into exactly
+    /// this file: SVG for a .svg name, PNG for .png (other names are refused).
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
     /// Write the core's result as JSON.
@@ -52,6 +52,9 @@ pub fn run(a: &FrfArgs, out: &mut Out) -> Result<()> {
             .filter_map(|(f, p)| p.as_deref().map(|p| (f, p)))
             .collect();
     io::check_distinct_outputs(&outputs)?;
+    if let Some(path) = &a.plot {
+        busdyn_report::figure_format(path)?;
+    }
     let params = a.params.load()?;
     let f = log_frequencies(a.f_min, a.f_max, a.points)?;
     let r = frf(&params, a.speed, &f)?;
@@ -72,13 +75,7 @@ pub fn run(a: &FrfArgs, out: &mut Out) -> Result<()> {
         io::write_file(path, |w| csv_out::write_columns(w, &comment, &names, &cols))?;
     }
     if let Some(path) = &a.plot {
-        let dir = path.parent().filter(|p| !p.as_os_str().is_empty());
-        let dir = dir.unwrap_or(std::path::Path::new("."));
-        let stem = path
-            .file_stem()
-            .map_or("frf".to_string(), |s| s.to_string_lossy().into_owned());
-        let fig = figure(&r)?;
-        crate::sweep_plots::write_figure(&fig, dir, &stem)?;
+        busdyn_report::write_figure_file(&figure(&r)?, path)?;
     }
     if let Some(path) = &a.json {
         crate::modes_cmd::write_json(path, &r)?;

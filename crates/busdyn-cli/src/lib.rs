@@ -120,9 +120,24 @@ where
         Ok(c) => c,
         Err(e) => {
             // Help and version go to standard output, usage errors to standard error; a
-            // closed pipe is not worth a second error.
-            let _ = e.print();
-            return e.exit_code();
+            // closed pipe is not worth a second error, but any other failure to write them
+            // (a full device) is an error, as for every output.
+            let printed = e.print().and_then(|()| {
+                std::io::stdout().flush()?;
+                std::io::stderr().flush()
+            });
+            return match printed {
+                Err(w) if w.kind() != std::io::ErrorKind::BrokenPipe => {
+                    let to = if e.use_stderr() {
+                        "standard error"
+                    } else {
+                        "standard output"
+                    };
+                    let _ = writeln!(std::io::stderr(), "error: cannot write {to}: {w}");
+                    EXIT_ERROR
+                }
+                _ => e.exit_code(),
+            };
         }
     };
     let mut out = Out::stdout();

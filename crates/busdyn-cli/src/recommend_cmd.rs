@@ -55,8 +55,8 @@ pub struct RecommendArgs {
     /// Write the recommendation (every design, the front, the choice, the summary) as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub json: Option<PathBuf>,
-    /// Draw a_w against DLC (the larger axle's) with the Pareto front and the choice (SVG and a
-    /// PNG beside it).
+    /// Draw a_w against DLC (the larger axle's) with the Pareto front and the choice, into
+    /// exactly this file: SVG for a .svg name, PNG for .png (other names are refused).
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
 }
@@ -80,6 +80,9 @@ pub fn run(a: &RecommendArgs, out: &mut Out) -> Result<()> {
         .filter_map(|(f, p)| p.as_deref().map(|p| (f, p)))
         .collect();
     busdyn_core::io::check_distinct_outputs(&outputs)?;
+    if let Some(path) = &a.plot {
+        busdyn_report::figure_format(path)?;
+    }
     if a.travel && a.method == SweepMethod::Time {
         return Err(BusdynError::invalid(
             "--travel",
@@ -127,12 +130,7 @@ pub fn run(a: &RecommendArgs, out: &mut Out) -> Result<()> {
         crate::modes_cmd::write_json(path, &report)?;
     }
     if let Some(path) = &a.plot {
-        let dir = path.parent().filter(|p| !p.as_os_str().is_empty());
-        let dir = dir.unwrap_or(std::path::Path::new("."));
-        let stem = path
-            .file_stem()
-            .map_or("pareto".to_string(), |s| s.to_string_lossy().into_owned());
-        crate::sweep_plots::write_figure(&figure(&rec, a.method)?, dir, &stem)?;
+        busdyn_report::write_figure_file(&figure(&rec, a.method)?, path)?;
     }
     print(out, &report)?;
     for (flag, path) in outputs {

@@ -171,7 +171,8 @@ fn frf_writes_csv_plot_and_json() {
     ]);
     assert!(text.contains("acc_driver_m_s2"), "{text}");
     assert!(std::fs::read_to_string(&svg).unwrap().contains("Wk"));
-    assert!(dir.path().join("frf.png").exists());
+    // Exactly the file named: no PNG beside it (issue 27).
+    assert!(!dir.path().join("frf.png").exists());
     let c = std::fs::read_to_string(&csv).unwrap();
     let rows = c.lines().filter(|l| !l.starts_with('#')).count();
     assert_eq!(rows, 51, "header + 50 frequencies");

@@ -209,3 +209,132 @@ fn metrics_stops_while_it_reads_an_endless_pipe() {
         assert!(err.contains("interrupted"), "{signal}: {err}");
     }
 }
+
+#[cfg(unix)]
+#[test]
+fn a_write_protected_output_is_refused_and_left_as_it_was() {
+    use std::os::unix::fs::PermissionsExt;
+    let d = tempfile::tempdir().unwrap();
+    let ro = d.path().join("ro.txt");
+    let road = d.path().join("road.csv");
+    let o = busdyn(&["road", "generate", "--out", s(&road)]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // The mode bits are checked as such, so the refusal holds for root too (whom the system
+    // lets write anything).
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["simulate", "--out", s(&ro)],
+        vec!["simulate", "--metrics-json", s(&ro)],
+        vec!["road", "filter", s(&road), s(&ro), "--lowpass", "1"],
+        vec!["road", "generate", "--out", s(&ro)],
+        vec!["modes", "--json", s(&ro)],
+    ];
+    for args in &cases {
+        std::fs::write(&ro, "keep me\n").unwrap();
+        std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o444)).unwrap();
+        let o = busdyn(args);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("ro.txt") && err.contains("write-protected"),
+            "{args:?}: {err}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(&ro).unwrap(),
+            "keep me\n",
+            "{args:?}"
+        );
+        let mode = std::fs::metadata(&ro).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode, 0o444, "{args:?}");
+        std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o644)).unwrap();
+    }
+    // A writable file is replaced as before, keeping its mode.
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o640)).unwrap();
+    let o = busdyn(&["simulate", "--metrics-json", s(&ro)]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(std::fs::read_to_string(&ro).unwrap().starts_with('{'));
+    let mode = std::fs::metadata(&ro).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o640);
+    let mut expected = vec![road, ro];
+    expected.sort();
+    assert_eq!(files_in(d.path()), expected, "no temporary file left");
+}
+
+#[test]
+fn a_figure_is_written_exactly_where_named_as_its_extension_says() {
+    let d = tempfile::tempdir().unwrap();
+    // The examples and more: no extension, an unknown one, a device.
+    for flag_args in [
+        vec!["frf", "--points", "20", "--plot"],
+        vec!["road", "psd", "--plot"],
+        vec!["recommend", "--steps", "2", "--plot"],
+        vec!["assess", "--plot"],
+    ] {
+        for bad in ["NAME", "p.jpg", "/dev/full", "fig.svg.txt"] {
+            let p = if bad.starts_with('/') {
+                bad.to_string()
+            } else {
+                s(&d.path().join(bad)).to_string()
+            };
+            let mut args = flag_args.clone();
+            args.push(&p);
+            let o = busdyn(&args);
+            let err = text(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+            assert!(err.contains(".svg or .png"), "{args:?}: {err}");
+        }
+        assert!(
+            files_in(d.path()).is_empty(),
+            "{flag_args:?}: nothing written"
+        );
+        assert!(!Path::new("/dev/full.svg").exists());
+        for good in ["f.svg", "f.PNG"] {
+            let p = d.path().join(good);
+            let mut args = flag_args.clone();
+            args.push(s(&p));
+            let o = busdyn(&args);
+            let out = text(&o.stdout);
+            assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
+            assert!(out.contains(&p.display().to_string()), "{out}");
+            let bytes = std::fs::read(&p).unwrap();
+            if good.ends_with("svg") {
+                assert!(text(&bytes).contains("<svg"), "{args:?}");
+            } else {
+                // The PNG signature (ISO/IEC 15948, 5.2).
+                assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{args:?}");
+            }
+            assert_eq!(
+                files_in(d.path()),
+                vec![p.clone()],
+                "{args:?}: only that file"
+            );
+            std::fs::remove_file(&p).unwrap();
+        }
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn help_and_version_into_a_full_device_fail_with_a_message() {
+    for args in [
+        vec!["--help"],
+        vec!["--version"],
+        vec!["simulate", "--help"],
+        vec!["help", "sweep"],
+    ] {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = bin().args(&args).stdout(full).output().unwrap();
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("standard output") && err.contains("No space left"),
+            "{err}"
+        );
+        // Into a working pipe they still succeed.
+        let o = busdyn(&args);
+        assert!(o.status.success(), "{args:?}");
+        assert!(!o.stdout.is_empty());
+    }
+}

@@ -202,6 +202,19 @@ pub fn interruptible<T: Send>(
     })
 }
 
+/// Write `bytes` to `path` (the core's safe write), refusing to replace any of `inputs`, the
+/// files the call's arguments were read from: the one home of the protection the command
+/// line gives its own inputs (`busdyn.report('r.csv', road=Road.from_file('r.csv'))` is
+/// refused, not a road CSV overwritten with HTML).
+pub fn write_output(
+    path: &std::path::Path,
+    inputs: &[std::path::PathBuf],
+    bytes: &[u8],
+) -> PyResult<()> {
+    let _scope = busdyn_core::io::InputScope::with_inputs(inputs.iter().map(|p| p.as_path()));
+    busdyn_core::io::write_bytes(path, bytes).map_err(core_err)
+}
+
 /// Run `work` with the GIL released (as `py.detach`), stoppable by Ctrl-C: the core's long
 /// loops check for a stop ([`busdyn_core::cancel`]) and, on this thread, ask Python for pending
 /// signals at most every [`busdyn_core::cancel::POLL_INTERVAL`]. A signal stops `work` at its

@@ -4,7 +4,6 @@
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use busdyn_core::io;
 use busdyn_core::sweep::{MAX_THREADS, SweepControl, resolve_threads};
 use busdyn_report::{Provenance, Study, build_report};
 use pyo3::prelude::*;
@@ -45,6 +44,7 @@ pub fn report<'py>(
         None => resolve_threads(None).py()?,
         Some(t) => int_in(t, "threads", 1, MAX_THREADS as i64)? as usize,
     };
+    let road_files = PyRoad::files_of(road);
     let study = Study {
         params: PyParams::from_arg(params)?,
         road: PyRoad::from_arg(road),
@@ -77,7 +77,7 @@ pub fn report<'py>(
         return Err(e);
     }
     let rep = result.py()?;
-    io::write_bytes(&path, rep.html.as_bytes()).py()?;
+    crate::convert::write_output(&path, &road_files, rep.html.as_bytes())?;
     let out = PyDict::new(py);
     out.set_item("path", path.display().to_string())?;
     out.set_item("bytes", rep.html.len())?;

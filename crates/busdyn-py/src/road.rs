@@ -23,11 +23,38 @@ use crate::metrics::to_py;
 pub struct PyRoad {
     /// The core road (profile and recipe).
     pub inner: Road,
+    /// The files it was read from (canonical paths; kept by the roads derived from it): a
+    /// call that writes refuses to replace them ([`crate::convert::write_output`]).
+    pub files: Vec<PathBuf>,
 }
 
 impl PyRoad {
     fn wrap(inner: Road) -> Self {
-        Self { inner }
+        Self {
+            inner,
+            files: Vec::new(),
+        }
+    }
+
+    /// A road read from `path`.
+    fn read_from(inner: Road, path: &std::path::Path) -> Self {
+        Self {
+            inner,
+            files: std::fs::canonicalize(path).into_iter().collect(),
+        }
+    }
+
+    /// A road made from this one (same source files).
+    fn derived(&self, inner: Road) -> Self {
+        Self {
+            inner,
+            files: self.files.clone(),
+        }
+    }
+
+    /// The files `road` was read from (none for the default road).
+    pub fn files_of(road: Option<&Bound<'_, PyRoad>>) -> Vec<PathBuf> {
+        road.map_or_else(Vec::new, |r| r.get().files.clone())
     }
 
     /// The road to drive: the given one, or the default road.
@@ -67,14 +94,18 @@ impl PyRoad {
     /// Read a CSV profile file.
     #[staticmethod]
     fn from_csv(path: PathBuf) -> PyResult<Self> {
-        Ok(Self::wrap(Road::fixed(Profile::from_path(&path).py()?)))
+        Ok(Self::read_from(
+            Road::fixed(Profile::from_path(&path).py()?),
+            &path,
+        ))
     }
 
     /// Read a profile file, CSV or text ERD (chosen by content).
     #[staticmethod]
     fn from_file(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        let p = crate::convert::detach(py, move || Profile::from_path(&path)).py()?;
-        Ok(Self::wrap(Road::fixed(p)))
+        let file = path.clone();
+        let p = crate::convert::detach(py, move || Profile::from_path(&file)).py()?;
+        Ok(Self::read_from(Road::fixed(p), &path))
     }
 
     /// Parse profile text, CSV or text ERD (chosen by content).
@@ -160,7 +191,7 @@ impl PyRoad {
             length_m: length,
             center_m: center,
         };
-        Ok(Self::wrap(self.inner.with_bump(b).py()?))
+        Ok(self.derived(self.inner.with_bump(b).py()?))
     }
 
     /// This road through the moving-average band-pass `short..long` (m).
@@ -170,9 +201,7 @@ impl PyRoad {
             long_m: long,
         };
         let r = self.inner.clone();
-        Ok(Self::wrap(
-            crate::convert::detach(py, move || r.with_bandpass(f)).py()?,
-        ))
+        Ok(self.derived(crate::convert::detach(py, move || r.with_bandpass(f)).py()?))
     }
 
     /// This road through the wavelength filter of `kind` (see `ProfileFilter::of_kind`: lowpass,
@@ -202,9 +231,7 @@ impl PyRoad {
             .map(|o| o as u32);
         let f = ProfileFilter::of_kind(kind, short, long, order, contact_length).py()?;
         let r = self.inner.clone();
-        Ok(Self::wrap(
-            crate::convert::detach(py, move || r.with_filter(f)).py()?,
-        ))
+        Ok(self.derived(crate::convert::detach(py, move || r.with_filter(f)).py()?))
     }
 
     /// The summary `busdyn road info --json` writes (length, IRI, segments, ISO 8608 fit and
@@ -261,7 +288,7 @@ impl PyRoad {
     /// Write the profile as text ERD (see `to_erd_string`), safely.
     fn to_erd(&self, path: PathBuf, title: &str) -> PyResult<()> {
         let text = ProfileFormat::Erd.to_text(self.profile(), title).py()?;
-        busdyn_core::io::write_bytes(&path, text.as_bytes()).py()
+        crate::convert::write_output(&path, &self.files, text.as_bytes())
     }
 
     /// Distance along the road, m (a copy).
@@ -353,7 +380,7 @@ impl PyRoad {
     /// place).
     fn to_csv(&self, path: PathBuf, comment: &str) -> PyResult<()> {
         let text = road::profile_to_csv_string(self.profile(), comment);
-        busdyn_core::io::write_bytes(&path, text.as_bytes()).py()
+        crate::convert::write_output(&path, &self.files, text.as_bytes())
     }
 
     fn __len__(&self) -> usize {

@@ -75,6 +75,47 @@ pub fn write_figure(fig: &Figure, dir: &Path, stem: &str) -> Result<(PathBuf, Pa
     Ok((svg, png))
 }
 
+/// The file formats a figure is written in, by the extension of the path named.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FigureFormat {
+    /// Scalable vector graphics (`.svg`).
+    Svg,
+    /// A PNG image rendered from the SVG (`.png`).
+    Png,
+}
+
+/// The format of a figure file named `path`, by its extension (`.svg` or `.png`, any case);
+/// any other name is refused with the allowed list, so a figure is written exactly where it
+/// was asked for and as what its name says (never `NAME.svg` for `NAME`, nor SVG into `.jpg`).
+pub fn figure_format(path: &Path) -> Result<FigureFormat> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("svg") => Ok(FigureFormat::Svg),
+        Some(e) if e.eq_ignore_ascii_case("png") => Ok(FigureFormat::Png),
+        _ => Err(BusdynError::invalid(
+            "figure file",
+            path.display(),
+            "a file name ending in .svg or .png (the format it is written in)",
+        )),
+    }
+}
+
+/// Write `fig` into exactly the file `path`, as SVG or PNG by its extension
+/// ([`figure_format`]), through the core's safe write path.
+pub fn write_figure_file(fig: &Figure, path: &Path) -> Result<()> {
+    match figure_format(path)? {
+        FigureFormat::Svg => io::write_bytes(path, fig.svg().as_bytes()),
+        FigureFormat::Png => {
+            let bytes = fig.to_png().map_err(|e| BusdynError::Io {
+                action: "render".into(),
+                file: path.display().to_string(),
+                message: e.to_string(),
+                kind: std::io::ErrorKind::Other,
+            })?;
+            io::write_bytes(path, &bytes)
+        }
+    }
+}
+
 /// A figure the plot crate refused, as busdyn's error (same name, value and what is allowed).
 pub fn plot_error(e: PlotError) -> BusdynError {
     match e {

@@ -19,7 +19,10 @@ pub mod overlays;
 pub mod run_figures;
 pub mod study;
 
-pub use figures::{NamedFigure, PanelRange, plot_error, write_figure};
+pub use figures::{
+    FigureFormat, NamedFigure, PanelRange, figure_format, plot_error, write_figure,
+    write_figure_file,
+};
 pub use heat_maps::{HeatMaps, heat_maps, heat_maps_of, replicate_heat_maps, spectral_heat_maps};
 pub use overlays::sweep_overlays;
 pub use run_figures::{road_figure, run_figures};

@@ -25,7 +25,8 @@ pub struct PsdArgs {
     /// Write the Welch PSD (and the fitted ISO 8608 line) as CSV.
     #[arg(long, short, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
-    /// Draw the PSD over the ISO 8608 class bands (log-log): SVG, or PNG for a .png name.
+    /// Draw the PSD over the ISO 8608 class bands (log-log): SVG for a .svg name, PNG for .png
+    /// (other names are refused).
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
 }
@@ -37,6 +38,9 @@ pub fn run(a: &PsdArgs, out: &mut Out) -> Result<()> {
         .filter_map(|(f, p)| p.as_deref().map(|p| (f, p)))
         .collect();
     io::check_distinct_outputs(&outputs)?;
+    if let Some(path) = &a.plot {
+        busdyn_report::figure_format(path)?;
+    }
     let road = super::road_of(&a.file, &a.road)?;
     let (p, note) = road.profile.on_uniform_grid()?;
     let psd = RoadPsd::of_profile(&p)?;
@@ -57,16 +61,7 @@ pub fn run(a: &PsdArgs, out: &mut Out) -> Result<()> {
         io::write_file(path, |w| csv_out::write_columns(w, &comment, &names, &cols))?;
     }
     if let Some(path) = &a.plot {
-        let fig = figure(&psd)?;
-        let png = path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-        if png {
-            let bytes = fig.to_png().map_err(crate::sweep_plots::plot_error)?;
-            io::write_bytes(path, &bytes)?;
-        } else {
-            io::write_bytes(path, fig.svg().as_bytes())?;
-        }
+        busdyn_report::write_figure_file(&figure(&psd)?, path)?;
     }
     print(out, &psd, &label, note.as_deref())?;
     for (flag, path) in outputs {

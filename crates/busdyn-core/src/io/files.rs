@@ -37,6 +37,17 @@ impl InputScope {
         *inputs() = Some(Vec::new());
         Self(())
     }
+
+    /// Start a scope whose inputs include `files`, read earlier (a library caller's objects
+    /// that came from files, e.g. a Python `Road.from_file`): the writes in the scope refuse
+    /// them as the command line refuses its own inputs.
+    pub fn with_inputs<'a>(files: impl IntoIterator<Item = &'a Path>) -> Self {
+        let scope = Self::start();
+        for f in files {
+            remember_input(f);
+        }
+        scope
+    }
 }
 
 impl Drop for InputScope {
@@ -72,6 +83,31 @@ fn refuse_input(path: &Path, target: &Path) -> Result<()> {
              was computed from)",
         ));
     }
+    Ok(())
+}
+
+/// Refuse to replace the existing file `target` (named `path`) where `cp` would refuse to
+/// write it: renaming a new file into place needs only the folder's permission and would
+/// bypass the file's own. A file with no write permission for anyone is refused for every
+/// user (root included, whom the system would let through); otherwise the file must open for
+/// writing by this user (opening changes nothing).
+fn refuse_protected(path: &Path, target: &Path, meta: &std::fs::Metadata) -> Result<()> {
+    let denied = |why: &str| BusdynError::Io {
+        action: "write".into(),
+        file: path.display().to_string(),
+        message: format!(
+            "{why}; busdyn does not replace it (make it writable, e.g. `chmod u+w`, or write \
+             elsewhere)"
+        ),
+        kind: std::io::ErrorKind::PermissionDenied,
+    };
+    if meta.permissions().readonly() {
+        return Err(denied("the file is write-protected"));
+    }
+    std::fs::OpenOptions::new()
+        .write(true)
+        .open(target)
+        .map_err(|e| denied(&format!("the file cannot be opened for writing ({e})")))?;
     Ok(())
 }
 
@@ -279,6 +315,7 @@ pub fn write_file(path: &Path, fill: impl FnOnce(&mut dyn Write) -> Result<()>) 
         if !m.is_file() {
             return write_into(path, &target, fill);
         }
+        refuse_protected(path, &target, m)?;
     }
     let dir = target
         .parent()
