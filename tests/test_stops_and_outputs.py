@@ -120,3 +120,36 @@ def test_a_write_protected_file_is_not_replaced(tmp_path: Path) -> None:
         busdyn.Road.iso8608("A", length=300.0).to_csv(str(ro))
     assert ro.read_text() == "keep me\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["ro.csv"]
+
+
+MEMORY_CHILD = """
+import resource, busdyn, numpy as np
+resource.setrlimit(resource.RLIMIT_AS, (4_000_000 * 1024, resource.RLIM_INFINITY))
+{setup}
+try:
+    {call}
+    print("finished", flush=True)
+except busdyn.BusdynError as e:
+    print("BusdynError", e, flush=True)
+"""
+
+
+@pytest.mark.skipif(sys.platform != "linux", reason="RLIMIT_AS and /proc are Linux's")
+@pytest.mark.parametrize(
+    "setup, call",
+    [
+        ("", "busdyn.Road.iso8608('A', length=4999999.0)"),
+        ("x = np.zeros(10**8)", "busdyn.comfort(x, 1000)"),
+        ("", "busdyn.recommend(steps=1000)"),
+        ("", "busdyn.simulate(duration=10000.0, dt=0.0005)"),
+    ],
+)
+def test_a_request_beyond_the_address_space_limit_raises(setup: str, call: str) -> None:
+    # Under a 4 GB address-space limit (ulimit -v 4000000) these used to kill the interpreter.
+    code = MEMORY_CHILD.format(setup=setup, call=call)
+    proc = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=600, check=False
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.startswith("BusdynError"), proc.stdout + proc.stderr
+    assert "needed" in proc.stdout, proc.stdout

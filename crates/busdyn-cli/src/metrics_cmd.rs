@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use busdyn_core::io::{self, read_column, write_err};
+use busdyn_core::io::{self, write_err};
 use busdyn_core::metrics::comfort::ComfortMetrics;
 use busdyn_core::metrics::weighting::Weighting;
 use busdyn_core::{BusdynError, Result};
@@ -33,8 +33,7 @@ pub struct MetricsArgs {
 /// Run `busdyn metrics`.
 pub fn run(a: &MetricsArgs, out: &mut Out) -> Result<()> {
     let source = a.file.display().to_string();
-    let text = io::read_text(&a.file)?;
-    let col = read_column(&text, &source, &a.column)?;
+    let col = io::read_column_file(&a.file, &a.column)?;
     let fs = match (a.fs, col.fs_from_time_hz) {
         (Some(f), _) => f,
         (None, Some(f)) => f,

@@ -1,6 +1,7 @@
 //! Issue 27, hardening round 2: every long loop stops on Ctrl-C or SIGTERM (exit 130, no file
 //! left behind, temporary or partial); outputs are exactly the files named, never a
-//! write-protected one, and a failure to write them (or help and version) is an error.
+//! write-protected one, and a failure to write them (or help and version) is an error; a
+//! request beyond the memory the process can really get (`ulimit -v`) is a clean error.
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -337,4 +338,65 @@ fn help_and_version_into_a_full_device_fail_with_a_message() {
         assert!(o.status.success(), "{args:?}");
         assert!(!o.stdout.is_empty());
     }
+}
+
+/// Run `busdyn ARGS` under `ulimit -v 4000000` (about 3.8 GiB of address space), with
+/// `input` (a shell pipeline) as its standard input if given.
+#[cfg(target_os = "linux")]
+fn under_ulimit(args: &str, input: Option<&str>) -> Output {
+    let exe = env!("CARGO_BIN_EXE_busdyn");
+    let script = match input {
+        Some(pipe) => format!("ulimit -v 4000000; {pipe} | {exe} {args}"),
+        None => format!("ulimit -v 4000000; exec {exe} {args}"),
+    };
+    Command::new("bash")
+        .args(["-c", &script])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .output()
+        .unwrap()
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn requests_beyond_the_address_space_limit_are_clean_errors() {
+    let d = tempfile::tempdir().unwrap();
+    let html = d.path().join("r.html");
+    let report = format!("report --steps 1000 --out {}", s(&html));
+    // The issue's examples: each used to pass the check against MemAvailable and abort.
+    for args in [
+        "recommend --steps 1000",
+        report.as_str(),
+        "simulate --class A --length 230100 --spacing 0.1 --duration 10000",
+        "road generate --class A --length 4999999",
+    ] {
+        let o = under_ulimit(args, None);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args}: {err}");
+        assert!(
+            err.contains("needed") && err.contains("ulimit -v"),
+            "{args}: {err}"
+        );
+        assert!(!err.contains("memory allocation"), "{args}: {err}");
+    }
+    assert!(files_in(d.path()).is_empty());
+    // Endless inputs from a pipe: one endless line, endless valid rows.
+    let endless_line = "(printf 'distance_m,elevation_m\\n0,'; cat /dev/zero | tr '\\0' 1)";
+    let o = under_ulimit("road info /dev/stdin", Some(endless_line));
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("line longer than 16777216 bytes"), "{err}");
+    let o = under_ulimit(
+        "metrics /dev/stdin --column a --fs 1000",
+        Some("(printf 'a\\n'; yes 0.5)"),
+    );
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("record column") && err.contains("needed"),
+        "{err}"
+    );
+    // What fits still runs under the same limit.
+    let o = under_ulimit("simulate", None);
+    assert!(o.status.success(), "{}", text(&o.stderr));
 }

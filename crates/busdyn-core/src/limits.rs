@@ -4,17 +4,136 @@
 
 use crate::error::{BusdynError, Result};
 
-/// Memory busdyn may allocate for one result, bytes: half of what the machine has available
-/// when the call is made (Linux `MemAvailable`), or 4 GiB where that cannot be read.
+/// Memory busdyn may allocate for one result, bytes: half of what this process can really get
+/// ([`memory_available`]), or 4 GiB where none of it can be read.
 pub fn memory_budget_bytes() -> u64 {
-    available_memory_bytes().map_or(4 << 30, |b| b / 2)
+    memory_available().map_or(4 << 30, |a| a.bytes / 2)
 }
 
-fn available_memory_bytes() -> Option<u64> {
-    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
-    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
-    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+/// What this process can still allocate, and the limit that sets it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Available {
+    /// Bytes.
+    pub bytes: u64,
+    /// Which limit is the smallest: `available memory`, `address-space limit (ulimit -v)`
+    /// or `cgroup memory limit`.
+    pub limit: &'static str,
+}
+
+/// The smallest of: the machine's available memory (Linux `MemAvailable`), the headroom under
+/// the process's address-space limit (`RLIMIT_AS`, `ulimit -v`: the limit less the current
+/// `VmSize`) and the headroom under its cgroup's memory limit (v2 `memory.max` less
+/// `memory.current`, v1 `memory.limit_in_bytes` less `memory.usage_in_bytes`). `None` where
+/// none can be read (not Linux).
+pub fn memory_available() -> Option<Available> {
+    [
+        (meminfo_available(), "available memory"),
+        (address_space_headroom(), "address-space limit (ulimit -v)"),
+        (cgroup_headroom(), "cgroup memory limit"),
+    ]
+    .into_iter()
+    .filter_map(|(b, limit)| b.map(|bytes| Available { bytes, limit }))
+    .min_by_key(|a| a.bytes)
+}
+
+/// The number in kB on the line of `text` that starts with `key`, in bytes.
+fn kib_field(text: &str, key: &str) -> Option<u64> {
+    let line = text.lines().find(|l| l.starts_with(key))?;
+    let kib: u64 = line[key.len()..].split_whitespace().next()?.parse().ok()?;
     kib.checked_mul(1024)
+}
+
+fn meminfo_available() -> Option<u64> {
+    kib_field(
+        &std::fs::read_to_string("/proc/meminfo").ok()?,
+        "MemAvailable:",
+    )
+}
+
+fn address_space_headroom() -> Option<u64> {
+    let limits = std::fs::read_to_string("/proc/self/limits").ok()?;
+    let line = limits
+        .lines()
+        .find(|l| l.starts_with("Max address space"))?;
+    // `Max address space  <soft>  <hard>  bytes`: the soft limit is the one enforced.
+    let soft: u64 = line["Max address space".len()..]
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()?; // `unlimited` parses as no limit
+    let used = kib_field(
+        &std::fs::read_to_string("/proc/self/status").ok()?,
+        "VmSize:",
+    )?;
+    Some(soft.saturating_sub(used))
+}
+
+fn cgroup_headroom() -> Option<u64> {
+    let read = |p: &str| -> Option<u64> { std::fs::read_to_string(p).ok()?.trim().parse().ok() };
+    // The process's own cgroup (v2: the `0::` line), else the root of the mount.
+    let own = std::fs::read_to_string("/proc/self/cgroup")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find_map(|l| l.strip_prefix("0::").map(|p| p.trim().to_string()))
+        })
+        .unwrap_or_default();
+    for dir in [format!("/sys/fs/cgroup{own}"), "/sys/fs/cgroup".to_string()] {
+        // `max` (no limit) does not parse.
+        if let Some(max) = read(&format!("{dir}/memory.max")) {
+            let current = read(&format!("{dir}/memory.current")).unwrap_or(0);
+            return Some(max.saturating_sub(current));
+        }
+    }
+    let max = read("/sys/fs/cgroup/memory/memory.limit_in_bytes")?;
+    // v1 reports "no limit" as a huge number (about 2^63).
+    if max >= 1 << 60 {
+        return None;
+    }
+    let used = read("/sys/fs/cgroup/memory/memory.usage_in_bytes").unwrap_or(0);
+    Some(max.saturating_sub(used))
+}
+
+/// An empty vector with room for `n` items, allocated fallibly: a failed allocation is an
+/// error naming `what`, the size and `instead` (how to do it another way), never an abort.
+pub fn try_with_capacity<T>(n: usize, what: &str, instead: &str) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    reserve_exact(&mut v, n, what, instead)?;
+    Ok(v)
+}
+
+/// Make room for `extra` more items in `v`, fallibly (see [`try_with_capacity`]).
+pub fn reserve_exact<T>(v: &mut Vec<T>, extra: usize, what: &str, instead: &str) -> Result<()> {
+    let bytes = (v.len() as f64 + extra as f64) * std::mem::size_of::<T>() as f64;
+    check_memory(what, bytes, instead)?;
+    v.try_reserve_exact(extra)
+        .map_err(|_| out_of_memory(what, bytes, instead))
+}
+
+/// Push `x` onto `v`, growing it fallibly (doubling; see [`try_with_capacity`]): for buffers
+/// that grow row by row as an input is read.
+#[inline]
+pub fn push<T>(v: &mut Vec<T>, x: T, what: &str, instead: &str) -> Result<()> {
+    if v.len() == v.capacity() {
+        grow(v, what, instead)?;
+    }
+    v.push(x);
+    Ok(())
+}
+
+#[cold]
+fn grow<T>(v: &mut Vec<T>, what: &str, instead: &str) -> Result<()> {
+    let extra = v.len().max(1024);
+    reserve_exact(v, extra, what, instead)
+}
+
+/// The error for an allocation of `bytes` for `what` that the system refused.
+fn out_of_memory(what: &str, bytes: f64, instead: &str) -> BusdynError {
+    BusdynError::invalid(
+        what,
+        format!("{} needed", fmt_bytes(bytes)),
+        format!("an allocation this process can get (the system refused it); {instead}"),
+    )
 }
 
 /// Requests up to this size are never refused, bytes (64 MiB: a 7 s run needs 2.6 MB, a chunk
@@ -24,20 +143,23 @@ pub const ALWAYS_AFFORDABLE_BYTES: f64 = (64u64 << 20) as f64;
 /// Check that `bytes` (computed in floating point so that no product can overflow) fit the
 /// memory budget; `what` names the request and `instead` says how to do it another way.
 pub fn check_memory(what: &str, bytes: f64, instead: &str) -> Result<()> {
-    // Reading /proc/meminfo costs about 17 µs, a third of a short run from Python: a request
+    // Reading the limits costs some 50 µs, more than a short run from Python: a request
     // any machine that runs busdyn can hold needs no look.
     if bytes.is_finite() && (0.0..=ALWAYS_AFFORDABLE_BYTES).contains(&bytes) {
         return Ok(());
     }
-    let budget = memory_budget_bytes() as f64;
+    let avail = memory_available();
+    let budget = avail.map_or(4u64 << 30, |a| a.bytes / 2) as f64;
     if bytes.is_finite() && bytes <= budget {
         return Ok(());
     }
+    let why = avail.map_or("4 GiB where the limits cannot be read", |a| a.limit);
     Err(BusdynError::invalid(
         what,
         format!("{} needed", fmt_bytes(bytes)),
         format!(
-            "at most {} (half the memory this machine has available); {instead}",
+            "at most {} (half of what this process can get; the smallest limit: {why}); \
+             {instead}",
             fmt_bytes(budget)
         ),
     ))
@@ -82,5 +204,35 @@ mod tests {
         check_memory("run", 1e3, "").unwrap();
         check_memory("run", ALWAYS_AFFORDABLE_BYTES, "").unwrap();
         assert!(check_memory("run", f64::NAN, "").is_err());
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn the_budget_is_within_the_machines_available_memory() {
+        // Linux always has MemAvailable; the other limits can only lower it.
+        let a = memory_available().expect("readable on Linux");
+        assert!(a.bytes <= meminfo_available().unwrap(), "{a:?}");
+        assert_eq!(memory_budget_bytes(), a.bytes / 2);
+        assert!(kib_field("VmSize:\t  1234 kB\n", "VmSize:") == Some(1234 * 1024));
+        assert_eq!(kib_field("Other: 1 kB", "VmSize:"), None);
+    }
+
+    #[test]
+    fn buffers_grow_fallibly_and_refuse_what_no_process_can_hold() {
+        let mut v: Vec<f64> = Vec::new();
+        for i in 0..5000 {
+            push(&mut v, i as f64, "test column", "less").unwrap();
+        }
+        assert_eq!(v.len(), 5000);
+        assert_eq!(v[4999], 4999.0);
+        // 2^61 f64 = 16 EiB: refused by the check, with the size and the way round, before
+        // any allocation is tried.
+        let e = try_with_capacity::<f64>(1 << 61, "test buffer", "try less")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("test buffer") && e.contains("EB needed"), "{e}");
+        assert!(e.contains("try less"), "{e}");
+        let e = out_of_memory("x", 2.4e9, "less").to_string();
+        assert!(e.contains("2.4 GB needed") && e.contains("refused"), "{e}");
     }
 }

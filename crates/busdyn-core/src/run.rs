@@ -692,7 +692,11 @@ pub fn integrate(
     let model = Model::new(params)?;
     let input = run.sample_input(road, params.wheelbase())?;
     let x0 = run.initial_state(&model, &input.samples[0])?;
-    let mut states = Vec::with_capacity(input.len());
+    let mut states = crate::limits::try_with_capacity(
+        input.len(),
+        "time histories of the run",
+        "use fewer samples (a larger dt or a shorter duration)",
+    )?;
     let mut keep = |_: usize, x: &State| states.push(*x);
     let solver_stats = match &nl {
         None => run.solver.integrate(&model, &input, &x0, &mut keep)?,

@@ -98,8 +98,8 @@ pub struct MeasuredRecord {
 impl MeasuredRecord {
     /// Read column `column` of the CSV file `path` as a record of `quantity`: the sample rate
     /// is `fs_hz` if given, else the one a uniform `t_s` (or `time_s`, `t`) column implies;
-    /// neither is an error. The file is read through [`crate::io::read_text`] (size-limited,
-    /// regular files only); errors name the file, line and column.
+    /// neither is an error. The file is streamed through [`crate::io::read_column_file`]
+    /// (size-limited, regular files and pipes); errors name the file, line and column.
     pub fn from_csv(
         path: &Path,
         column: &str,
@@ -107,8 +107,7 @@ impl MeasuredRecord {
         quantity: MeasuredQuantity,
     ) -> Result<Self> {
         let source = path.display().to_string();
-        let text = crate::io::read_text(path)?;
-        let col = crate::io::read_column(&text, &source, column)?;
+        let col = crate::io::read_column_file(path, column)?;
         let fs_hz = match (fs_hz, col.fs_from_time_hz) {
             (Some(f), _) | (None, Some(f)) => f,
             (None, None) => {

@@ -289,7 +289,9 @@ pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
         a.try_readonly()
             .map_err(|e| invalid(what, "a numpy array", &format!("a readable array ({e})")))?
             .as_array()
-            .to_vec()
+            .iter()
+            .copied()
+            .collect_fallibly(what)?
     } else {
         let arr = as_float64_array(obj, what)?;
         if arr.ndim() != 1 {
@@ -304,7 +306,9 @@ pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
             .try_readonly()
             .map_err(|e| invalid(what, "a numpy array", &format!("a readable array ({e})")))?
             .as_array()
-            .to_vec()
+            .iter()
+            .copied()
+            .collect_fallibly(what)?
     };
     if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
         return Err(invalid(
@@ -315,6 +319,23 @@ pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
     }
     Ok(v)
 }
+
+/// Copying an array into the engine's memory without aborting when the process cannot hold
+/// it: the copy is allocated fallibly ([`busdyn_core::limits::try_with_capacity`]).
+trait CollectFallibly: ExactSizeIterator<Item = f64> + Sized {
+    fn collect_fallibly(self, what: &str) -> PyResult<Vec<f64>> {
+        let mut v = busdyn_core::limits::try_with_capacity(
+            self.len(),
+            &format!("copy of {what}"),
+            "a shorter array (or process it in parts)",
+        )
+        .map_err(core_err)?;
+        v.extend(self);
+        Ok(v)
+    }
+}
+
+impl<I: ExactSizeIterator<Item = f64>> CollectFallibly for I {}
 
 /// A fresh aligned, native-order float64 copy of `obj` (`numpy.array(obj, dtype=float64)`),
 /// after checking that the data are real numbers.

@@ -20,7 +20,7 @@ use super::roughness::HDM3_ENVIRONMENT_M;
 use crate::error::{BusdynError, Result};
 use crate::io::read_text;
 use crate::params::{BusParams, PRESETS, param_info};
-use crate::road::{Iso8608, Profile, RoadClass, default_road, profile_from_csv_str};
+use crate::road::{Iso8608, Profile, RoadClass, default_road};
 use crate::sweep::GROUPS;
 
 /// The example scenario `busdyn assess --example` writes: a nominal IK-301 and one with worn
@@ -588,7 +588,10 @@ impl Scenario {
         let r = &self.road;
         if let Some(file) = &r.file {
             let path = self.base_dir().join(file);
-            return profile_from_csv_str(&read_text(&path)?, &path.display().to_string());
+            // Streamed: a long profile is never held as text as well.
+            let file = crate::io::files::open_limited(&path, crate::io::MAX_PROFILE_FILE_BYTES)?;
+            let reader = std::io::BufReader::with_capacity(1 << 16, file);
+            return crate::io::profile_from_csv_reader(reader, &path.display().to_string());
         }
         let gd = match (r.class, r.gd_n0_m3) {
             (Some(c), _) => c.gd_n0(),

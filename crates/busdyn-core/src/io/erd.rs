@@ -417,7 +417,12 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
                 ));
             }
             let j = count % nchan;
-            values[j].push(v * units[j].metres());
+            crate::limits::push(
+                &mut values[j],
+                v * units[j].metres(),
+                "ERD channels",
+                "a shorter or coarser profile",
+            )?;
             count += 1;
         }
     }

@@ -114,10 +114,10 @@ fn refuse_protected(path: &Path, target: &Path, meta: &std::fs::Metadata) -> Res
 /// Largest input file busdyn reads, bytes (1 GiB: a 10^7-point road CSV is about 300 MB).
 pub const MAX_INPUT_BYTES: u64 = 1 << 30;
 
-/// Longest line busdyn reads from a text input, bytes (4 MiB: a header of 100 000 columns fits
-/// with room to spare); a longer line is refused as it is read, so an endless line never grows
-/// a buffer past it.
-pub const MAX_LINE_BYTES: usize = 4 << 20;
+/// Longest line busdyn reads from a text input, bytes (16 MiB: a header of 100 000 columns, or
+/// a 10 MB cell that the error then quotes short, fits); a longer line is refused as it is
+/// read, so an endless line never grows a buffer past it.
+pub const MAX_LINE_BYTES: usize = 16 << 20;
 
 /// The error for an I/O failure on `path`.
 pub fn io_error(action: &str, path: &Path, e: &std::io::Error) -> BusdynError {
@@ -236,9 +236,15 @@ pub fn read_bytes(path: &Path, limit: u64) -> Result<Vec<u8>> {
     Ok(buf)
 }
 
-/// The content of `path` as UTF-8 text, at most [`MAX_INPUT_BYTES`].
+/// Largest settings file busdyn reads whole (parameter files, scenarios), bytes (64 MiB, a
+/// thousand times the largest shipped one): the text is held while it is parsed, so its cap
+/// bounds the memory a stream of garbage can take before it is refused. Records and profiles
+/// are streamed row by row instead, with [`MAX_INPUT_BYTES`].
+pub const MAX_TEXT_FILE_BYTES: u64 = 64 << 20;
+
+/// The content of the settings file `path` as UTF-8 text, at most [`MAX_TEXT_FILE_BYTES`].
 pub fn read_text(path: &Path) -> Result<String> {
-    let bytes = read_bytes(path, MAX_INPUT_BYTES)?;
+    let bytes = read_bytes(path, MAX_TEXT_FILE_BYTES)?;
     String::from_utf8(bytes).map_err(|e| {
         let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;

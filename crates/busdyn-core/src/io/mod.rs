@@ -17,12 +17,12 @@ pub use erd::{
     read_erd,
 };
 pub use files::{
-    InputScope, MAX_INPUT_BYTES, MAX_LINE_BYTES, check_distinct_outputs, io_error, read_bytes,
-    read_text, write_bytes, write_err, write_file,
+    InputScope, MAX_INPUT_BYTES, MAX_LINE_BYTES, MAX_TEXT_FILE_BYTES, check_distinct_outputs,
+    io_error, read_bytes, read_text, write_bytes, write_err, write_file,
 };
 pub use road_csv::{profile_from_csv_reader, profile_from_csv_str, profile_to_csv_string};
 pub use road_file::{MAX_PROFILE_FILE_BYTES, ProfileFormat, profile_from_reader, write_profile};
-pub use signal::{SignalColumn, read_column, read_column_from};
+pub use signal::{SignalColumn, read_column, read_column_file, read_column_from};
 
 /// 1-based line of byte offset `byte` in `text` (for parser errors that give a byte span).
 pub(crate) fn line_of(text: &str, byte: usize) -> usize {

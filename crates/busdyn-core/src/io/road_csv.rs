@@ -73,7 +73,7 @@ pub fn profile_from_csv_reader<R: Read>(reader: R, source: &str) -> Result<Profi
                     ),
                 ));
             }
-            col.push(v);
+            crate::limits::push(col, v, "profile columns", "a shorter or coarser profile")?;
         }
     }
     if cols[0].len() < 2 {

@@ -47,9 +47,12 @@ pub fn read_column_from<R: Read>(reader: R, source: &str, name: &str) -> Result<
     let mut values = Vec::new();
     let mut times = Vec::new();
     while let Some(line) = table.next_row(source)? {
-        values.push(table.number(source, line, col)?);
+        let instead = "a shorter record (or split it)";
+        let v = table.number(source, line, col)?;
+        crate::limits::push(&mut values, v, "record column", instead)?;
         if let Some(t) = tcol {
-            times.push(table.number(source, line, t)?);
+            let t = table.number(source, line, t)?;
+            crate::limits::push(&mut times, t, "record time axis", instead)?;
         }
     }
     let fs_from_time_hz = uniform_rate(&times);
@@ -57,6 +60,14 @@ pub fn read_column_from<R: Read>(reader: R, source: &str, name: &str) -> Result<
         values,
         fs_from_time_hz,
     })
+}
+
+/// Column `name` of the CSV file `path`, streamed (at most [`crate::io::MAX_INPUT_BYTES`], a
+/// regular file or a pipe): only the column and the time axis are ever held, never the text.
+pub fn read_column_file(path: &std::path::Path, name: &str) -> Result<SignalColumn> {
+    let file = crate::io::files::open_limited(path, crate::io::MAX_INPUT_BYTES)?;
+    let reader = std::io::BufReader::with_capacity(1 << 16, file);
+    read_column_from(reader, &path.display().to_string(), name)
 }
 
 fn uniform_rate(t: &[f64]) -> Option<f64> {

@@ -303,6 +303,10 @@ impl ComfortMetrics {
         })
     }
 
+    /// Memory [`Self::compute`] takes per sample of the record, bytes (the weighted record,
+    /// the frequency-domain pass's copy and complex half spectrum, with room to spare).
+    pub const BYTES_PER_SAMPLE: f64 = 48.0;
+
     /// Weights `signal` (unweighted acceleration sampled at `fs_hz`) with `w` and evaluates it.
     ///
     /// The time-domain filter starts in the steady state of the record's mean (as if the
@@ -326,6 +330,12 @@ impl ComfortMetrics {
             signal,
             n_tau.max(2),
             &format!("one τ = {tau_s} s running-r.m.s. window at fs = {fs_hz} Hz"),
+        )?;
+        // The weighted record, and the frequency-domain a_w's copy and half spectrum.
+        crate::limits::check_memory(
+            &what,
+            signal.len() as f64 * Self::BYTES_PER_SAMPLE,
+            "a shorter record (split it and combine the parts' mean squares)",
         )?;
         let mean = reduce::sum(signal) / signal.len() as f64;
         let n = signal.len();

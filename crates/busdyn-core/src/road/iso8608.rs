@@ -290,6 +290,14 @@ impl Iso8608 {
         let npts = self.n_points();
         // One extra point makes the FFT period N·dx; the profile keeps the first `npts` points.
         let n = npts.next_multiple_of(2);
+        // Per point: the half spectrum (16 B per two points), the FFT's output and scratch, the
+        // distances and the elevations; a second track adds its spectrum and elevations.
+        let per_point = if self.tracks == 2 { 56.0 } else { 40.0 };
+        crate::limits::check_memory(
+            "ISO 8608 road profile",
+            n as f64 * per_point,
+            "a shorter road (length) or a coarser spacing",
+        )?;
         let dx = self.spacing_m;
         let dn = 1.0 / (n as f64 * dx);
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);

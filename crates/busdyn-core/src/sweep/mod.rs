@@ -827,7 +827,11 @@ fn prepare(
     }
     let mut roads: Vec<Profile> = Vec::new();
     let mut road_keys: Vec<(Option<u64>, Option<RoadClass>)> = Vec::new();
-    let mut cases = Vec::with_capacity(range.len().min(total));
+    let mut cases = crate::limits::try_with_capacity(
+        range.len().min(total),
+        "sweep results",
+        "split the grid into several sweeps, or use fewer steps",
+    )?;
     for index in range {
         let mut rem = index;
         let mut coords = vec![0; dims.len()];

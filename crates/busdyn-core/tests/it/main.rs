@@ -10,6 +10,7 @@ mod freq_modes;
 mod freq_spectral;
 mod freq_sweep;
 mod io;
+mod io_caps;
 mod metrics_comfort;
 mod metrics_psd;
 mod metrics_road_load;
