@@ -16,7 +16,8 @@
 //! (`tests/it/layers.rs` checks every `crate::` and `super::` path of every source file
 //! against this list).
 //!
-//! 1. `error`, `defaults`, `limits`, `paper`: the error type and the numbers every layer shares.
+//! 1. `error`, `defaults`, `limits`, `cancel`, `paper`: the error type, the numbers every layer
+//!    shares and the one stop request (Ctrl-C, SIGTERM) every long loop checks.
 //! 2. `io`: file plumbing (bounded reads, atomic writes, keyed TOML/JSON, CSV tables).
 //! 3. `metrics`: ISO 2631-1 comfort, road load and statistics of sampled signals.
 //! 4. `road`: profiles, their synthesis, filters, analysis and file formats.
@@ -30,6 +31,7 @@
 
 pub mod assess;
 pub(crate) mod block;
+pub mod cancel;
 pub mod defaults;
 pub mod eigen;
 pub mod energy;

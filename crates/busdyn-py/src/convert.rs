@@ -3,6 +3,8 @@
 //! stay interruptible by Ctrl-C, numpy arrays in (any numeric dtype, any strides, checked for
 //! shape and finiteness) and out.
 
+use std::cell::RefCell;
+use std::rc::Rc;
 use std::time::Duration;
 
 use busdyn_core::BusdynError as CoreError;
@@ -202,6 +204,48 @@ pub fn interruptible<T: Send>(
     })
 }
 
+/// Write `bytes` to `path` (the core's safe write), refusing to replace any of `inputs`, the
+/// files the call's arguments were read from: the one home of the protection the command
+/// line gives its own inputs (`busdyn.report('r.csv', road=Road.from_file('r.csv'))` is
+/// refused, not a road CSV overwritten with HTML).
+pub fn write_output(
+    path: &std::path::Path,
+    inputs: &[std::path::PathBuf],
+    bytes: &[u8],
+) -> PyResult<()> {
+    let _scope = busdyn_core::io::InputScope::with_inputs(inputs.iter().map(|p| p.as_path()));
+    busdyn_core::io::write_bytes(path, bytes).map_err(core_err)
+}
+
+/// Run `work` with the GIL released (as `py.detach`), stoppable by Ctrl-C: the core's long
+/// loops check for a stop ([`busdyn_core::cancel`]) and, on this thread, ask Python for pending
+/// signals at most every [`busdyn_core::cancel::POLL_INTERVAL`]. A signal stops `work` at its
+/// next check and its exception (`KeyboardInterrupt`) is returned instead of the value
+/// (`.py()` turns a detached core result into the call's result).
+pub fn detach<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> Detached<T> {
+    let (value, signal) = py.detach(|| {
+        let signal: Rc<RefCell<Option<PyErr>>> = Rc::default();
+        let seen = Rc::clone(&signal);
+        let poll = move || match Python::attach(|py| py.check_signals()) {
+            Ok(()) => false,
+            Err(e) => {
+                *seen.borrow_mut() = Some(e);
+                true
+            }
+        };
+        let value = busdyn_core::cancel::watched(poll, work);
+        let signal = signal.borrow_mut().take();
+        (value, signal)
+    });
+    Detached(match signal {
+        Some(e) => Err(e),
+        None => Ok(value),
+    })
+}
+
+/// The value of a [`detach`]ed call, or the exception of the signal that stopped it.
+pub struct Detached<T>(pub PyResult<T>);
+
 /// A `busdyn.BusdynError` with `name = value: allowed`, the core's wording for a bad value.
 pub fn invalid(name: &str, value: impl ToString, allowed: &str) -> PyErr {
     core_err(CoreError::invalid(name, value, allowed))
@@ -216,6 +260,13 @@ pub trait CoreResult<T> {
 impl<T> CoreResult<T> for busdyn_core::Result<T> {
     fn py(self) -> PyResult<T> {
         self.map_err(core_err)
+    }
+}
+
+/// The value of a [`detach`]ed core call: its signal's exception, or its own result.
+impl<T> CoreResult<T> for Detached<busdyn_core::Result<T>> {
+    fn py(self) -> PyResult<T> {
+        self.0?.map_err(core_err)
     }
 }
 
@@ -240,7 +291,9 @@ pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
         a.try_readonly()
             .map_err(|e| invalid(what, "a numpy array", &format!("a readable array ({e})")))?
             .as_array()
-            .to_vec()
+            .iter()
+            .copied()
+            .collect_fallibly(what)?
     } else {
         let arr = as_float64_array(obj, what)?;
         if arr.ndim() != 1 {
@@ -255,7 +308,9 @@ pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
             .try_readonly()
             .map_err(|e| invalid(what, "a numpy array", &format!("a readable array ({e})")))?
             .as_array()
-            .to_vec()
+            .iter()
+            .copied()
+            .collect_fallibly(what)?
     };
     if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
         return Err(invalid(
@@ -266,6 +321,23 @@ pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
     }
     Ok(v)
 }
+
+/// Copying an array into the engine's memory without aborting when the process cannot hold
+/// it: the copy is allocated fallibly ([`busdyn_core::limits::try_with_capacity`]).
+trait CollectFallibly: ExactSizeIterator<Item = f64> + Sized {
+    fn collect_fallibly(self, what: &str) -> PyResult<Vec<f64>> {
+        let mut v = busdyn_core::limits::try_with_capacity(
+            self.len(),
+            &format!("copy of {what}"),
+            "a shorter array (or process it in parts)",
+        )
+        .map_err(core_err)?;
+        v.extend(self);
+        Ok(v)
+    }
+}
+
+impl<I: ExactSizeIterator<Item = f64>> CollectFallibly for I {}
 
 /// A fresh aligned, native-order float64 copy of `obj` (`numpy.array(obj, dtype=float64)`),
 /// after checking that the data are real numbers.

@@ -9,3 +9,4 @@ mod hardening;
 mod nonlinear;
 mod report;
 mod roads;
+mod stops_and_outputs;

@@ -20,7 +20,7 @@ use crate::error::{BusdynError, Result};
 use crate::io::key_lines::KeyLines;
 use crate::io::read_text;
 use crate::params::{BusParams, PRESETS, param_info};
-use crate::road::{Iso8608, Profile, RoadClass, default_road, profile_from_csv_str};
+use crate::road::{Iso8608, Profile, RoadClass, default_road};
 use crate::sweep::GROUPS;
 
 /// The example scenario `busdyn assess --example` writes: a nominal IK-301 and one with worn
@@ -588,7 +588,8 @@ impl Scenario {
         let r = &self.road;
         if let Some(file) = &r.file {
             let path = self.base_dir().join(file);
-            return profile_from_csv_str(&read_text(&path)?, &path.display().to_string());
+            // The readers every road file goes through: CSV or ERD by content, streamed.
+            return Profile::from_path(&path);
         }
         let gd = match (r.class, r.gd_n0_m3) {
             (Some(c), _) => c.gd_n0(),

@@ -37,6 +37,17 @@ impl InputScope {
         *inputs() = Some(Vec::new());
         Self(())
     }
+
+    /// Start a scope whose inputs include `files`, read earlier (a library caller's objects
+    /// that came from files, e.g. a Python `Road.from_file`): the writes in the scope refuse
+    /// them as the command line refuses its own inputs.
+    pub fn with_inputs<'a>(files: impl IntoIterator<Item = &'a Path>) -> Self {
+        let scope = Self::start();
+        for f in files {
+            remember_input(f);
+        }
+        scope
+    }
 }
 
 impl Drop for InputScope {
@@ -75,8 +86,38 @@ fn refuse_input(path: &Path, target: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Refuse to replace the existing file `target` (named `path`) where `cp` would refuse to
+/// write it: renaming a new file into place needs only the folder's permission and would
+/// bypass the file's own. A file with no write permission for anyone is refused for every
+/// user (root included, whom the system would let through); otherwise the file must open for
+/// writing by this user (opening changes nothing).
+fn refuse_protected(path: &Path, target: &Path, meta: &std::fs::Metadata) -> Result<()> {
+    let denied = |why: &str| BusdynError::Io {
+        action: "write".into(),
+        file: path.display().to_string(),
+        message: format!(
+            "{why}; busdyn does not replace it (make it writable, e.g. `chmod u+w`, or write \
+             elsewhere)"
+        ),
+        kind: std::io::ErrorKind::PermissionDenied,
+    };
+    if meta.permissions().readonly() {
+        return Err(denied("the file is write-protected"));
+    }
+    std::fs::OpenOptions::new()
+        .write(true)
+        .open(target)
+        .map_err(|e| denied(&format!("the file cannot be opened for writing ({e})")))?;
+    Ok(())
+}
+
 /// Largest input file busdyn reads, bytes (1 GiB: a 10^7-point road CSV is about 300 MB).
 pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+
+/// Longest line busdyn reads from a text input, bytes (16 MiB: a header of 100 000 columns, or
+/// a 10 MB cell that the error then quotes short, fits); a longer line is refused as it is
+/// read, so an endless line never grows a buffer past it.
+pub const MAX_LINE_BYTES: usize = 16 << 20;
 
 /// The error for an I/O failure on `path`.
 pub fn io_error(action: &str, path: &Path, e: &std::io::Error) -> BusdynError {
@@ -195,9 +236,15 @@ pub fn read_bytes(path: &Path, limit: u64) -> Result<Vec<u8>> {
     Ok(buf)
 }
 
-/// The content of `path` as UTF-8 text, at most [`MAX_INPUT_BYTES`].
+/// Largest settings file busdyn reads whole (parameter files, scenarios), bytes (64 MiB, a
+/// thousand times the largest shipped one): the text is held while it is parsed, so its cap
+/// bounds the memory a stream of garbage can take before it is refused. Records and profiles
+/// are streamed row by row instead, with [`MAX_INPUT_BYTES`].
+pub const MAX_TEXT_FILE_BYTES: u64 = 64 << 20;
+
+/// The content of the settings file `path` as UTF-8 text, at most [`MAX_TEXT_FILE_BYTES`].
 pub fn read_text(path: &Path) -> Result<String> {
-    let bytes = read_bytes(path, MAX_INPUT_BYTES)?;
+    let bytes = read_bytes(path, MAX_TEXT_FILE_BYTES)?;
     String::from_utf8(bytes).map_err(|e| {
         let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
         let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
@@ -274,6 +321,7 @@ pub fn write_file(path: &Path, fill: impl FnOnce(&mut dyn Write) -> Result<()>) 
         if !m.is_file() {
             return write_into(path, &target, fill);
         }
+        refuse_protected(path, &target, m)?;
     }
     let dir = target
         .parent()
@@ -318,6 +366,9 @@ pub fn write_file(path: &Path, fill: impl FnOnce(&mut dyn Write) -> Result<()>) 
     tmp.as_file()
         .sync_all()
         .map_err(|e| io_error("write", path, &e))?;
+    // A command stopped while it wrote leaves no file of it behind (the temporary one is
+    // removed as it drops), not even a complete one.
+    crate::cancel::check(&format!("writing {}", path.display()))?;
     tmp.persist(&target)
         .map_err(|e| io_error("write", path, &e.error))?;
     Ok(())

@@ -13,10 +13,10 @@ pub mod signal;
 mod table;
 
 pub use files::{
-    InputScope, MAX_INPUT_BYTES, check_distinct_outputs, io_error, read_bytes, read_text,
-    write_bytes, write_err, write_file,
+    InputScope, MAX_INPUT_BYTES, MAX_LINE_BYTES, MAX_TEXT_FILE_BYTES, check_distinct_outputs,
+    io_error, read_bytes, read_text, write_bytes, write_err, write_file,
 };
-pub use signal::{SignalColumn, read_column, read_column_from};
+pub use signal::{SignalColumn, read_column, read_column_file, read_column_from};
 pub use table::ColumnData;
 
 /// 1-based line of byte offset `byte` in `text` (for parser errors that give a byte span).

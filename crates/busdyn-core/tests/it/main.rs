@@ -10,6 +10,7 @@ mod freq_spectral;
 mod freq_sweep;
 mod function_length;
 mod io;
+mod io_caps;
 mod layers;
 mod metrics_comfort;
 mod metrics_psd;
