@@ -15,6 +15,30 @@ fn table3_statistics_by_hand() {
 }
 
 #[test]
+fn table3_rows_are_the_papers_in_its_order() {
+    // Sekulić et al. (2021), Table 3: maximum, minimum, mean, dispersion, standard deviation,
+    // RMS; on [1, 2, 3, 4] by hand as above.
+    let s = SignalStats::of(&[3.0, 1.0, 4.0, 2.0]).unwrap();
+    let rows: Vec<(&str, f64)> = SignalStats::TABLE3_ROWS
+        .iter()
+        .map(|(name, get)| (*name, get(&s)))
+        .collect();
+    let want = [
+        ("maximum", 4.0),
+        ("minimum", 1.0),
+        ("mean", 2.5),
+        ("dispersion", 1.25),
+        ("standard deviation", 1.25f64.sqrt()),
+        ("RMS", 7.5f64.sqrt()),
+    ];
+    assert_eq!(rows.len(), want.len());
+    for ((name, v), (want_name, w)) in rows.iter().zip(want) {
+        assert_eq!(*name, want_name);
+        assert!((v - w).abs() < 1e-15, "{name}: {v} vs {w}");
+    }
+}
+
+#[test]
 fn dispersion_survives_a_large_mean() {
     // A tyre load: 1e9 N ± 1 N. One-pass Σx² − N·mean² would lose every digit here.
     let x: Vec<f64> = (0..1000)
