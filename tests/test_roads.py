@@ -182,13 +182,18 @@ def test_validate_is_the_clis_json_and_zero_on_the_runs_own_record(
 ) -> None:
     rec = tmp_path / "sim.csv"
     cli.run("simulate", "--duration", "3", "--out", rec)
+    # A record without its t_s column, whose rate is given (a given rate must agree with a
+    # time column, so the column goes).
+    untimed = tmp_path / "untimed.csv"
+    lines = [ln for ln in rec.read_text().splitlines() if not ln.startswith("#")]
+    untimed.write_text("\n".join(ln.split(",", 1)[1] for ln in lines) + "\n")
     js = tmp_path / "v.json"
     cli.run("validate", "--duration", "3", "--measured", rec, "--quantity", "driver",
-            "--measured", rec, "--quantity", "front_axle", "--fs", "500",
+            "--measured", untimed, "--quantity", "front_axle", "--fs", "500",
             "--json", js)  # fmt: skip
     records: list[busdyn.Record] = [
         {"quantity": "driver", "file": rec},
-        {"quantity": "front_axle", "file": str(rec), "fs": 500.0},
+        {"quantity": "front_axle", "file": str(untimed), "fs": 500.0},
     ]
     v = busdyn.validate(records, duration=3.0)
     want = read_json(js)

@@ -2,10 +2,10 @@
 
 use std::path::PathBuf;
 
+use busdyn_core::Result;
 use busdyn_core::io::{self, read_column, write_err};
 use busdyn_core::metrics::comfort::ComfortMetrics;
 use busdyn_core::metrics::weighting::Weighting;
-use busdyn_core::{BusdynError, Result};
 use clap::Args;
 
 use crate::out::Out;
@@ -35,17 +35,7 @@ pub fn run(a: &MetricsArgs, out: &mut Out) -> Result<()> {
     let source = a.file.display().to_string();
     let text = io::read_text(&a.file)?;
     let col = read_column(&text, &source, &a.column)?;
-    let fs = match (a.fs, col.fs_from_time_hz) {
-        (Some(f), _) => f,
-        (None, Some(f)) => f,
-        (None, None) => {
-            return Err(BusdynError::invalid(
-                "--fs",
-                "missing",
-                "the sample rate in Hz (the file has no uniform t_s column to infer it from)",
-            ));
-        }
-    };
+    let fs = col.sample_rate(a.fs, a.weighting.min_sample_rate_hz(), &source, &a.column)?;
     let m = ComfortMetrics::compute(&col.values, fs, a.weighting)?;
     if let Some(path) = &a.metrics_json {
         io::write_file(path, |w| {

@@ -522,11 +522,35 @@ fn validate_on_a_record_of_the_same_run_reports_zero_difference() {
             }
         }
     }
-    // The same record declared at 2 kHz covers 3.5 s: resampled onto a 3 s run, and said how.
+    // A given rate that disagrees with the t_s column is refused (one rule for records).
+    assert_fails(
+        &[
+            "validate",
+            "--measured",
+            s(&rec),
+            "--quantity",
+            "driver",
+            "--fs",
+            "2000",
+            "--duration",
+            "3",
+        ],
+        &["sim.csv", "2000 Hz", "disagrees", "1000 Hz"],
+    );
+    // The same record without its t_s column, declared at 2 kHz, covers 3.5 s: resampled onto
+    // a 3 s run, and said how.
+    let untimed = d.path().join("untimed.csv");
+    let text = std::fs::read_to_string(&rec).unwrap();
+    let body: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| l.split_once(',').map_or(l, |(_, rest)| rest))
+        .collect();
+    std::fs::write(&untimed, body.join("\n")).unwrap();
     let out = ok(&[
         "validate",
         "--measured",
-        s(&rec),
+        s(&untimed),
         "--quantity",
         "driver",
         "--fs",

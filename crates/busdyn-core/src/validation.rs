@@ -82,6 +82,14 @@ impl FromStr for MeasuredQuantity {
     }
 }
 
+/// Lowest sample rate of a measured record, Hz (250): what the Wk weighting of the driver's
+/// record needs ([`Weighting::min_sample_rate_hz`]), and the same for an axle record, whose
+/// statistics and PSD are compared with the run's over the same band. A record sampled below it
+/// is refused, not upsampled: interpolation does not add the content it did not record.
+pub fn min_record_rate_hz() -> f64 {
+    Weighting::Wk.min_sample_rate_hz()
+}
+
 /// One measured time history.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeasuredRecord {
@@ -97,8 +105,9 @@ pub struct MeasuredRecord {
 
 impl MeasuredRecord {
     /// Read column `column` of the CSV file `path` as a record of `quantity`: the sample rate
-    /// is `fs_hz` if given, else the one a uniform `t_s` (or `time_s`, `t`) column implies;
-    /// neither is an error. The file is read through [`crate::io::read_text`] (size-limited,
+    /// by the one rule for records ([`crate::io::SignalColumn::sample_rate`]: `fs_hz` or a
+    /// uniform `t_s` (or `time_s`, `t`) column, both agreeing when both are there, at least
+    /// [`min_record_rate_hz`]). The file is read through [`crate::io::read_text`] (size-limited,
     /// regular files only); errors name the file, line and column.
     pub fn from_csv(
         path: &Path,
@@ -109,19 +118,7 @@ impl MeasuredRecord {
         let source = path.display().to_string();
         let text = crate::io::read_text(path)?;
         let col = crate::io::read_column(&text, &source, column)?;
-        let fs_hz = match (fs_hz, col.fs_from_time_hz) {
-            (Some(f), _) | (None, Some(f)) => f,
-            (None, None) => {
-                return Err(BusdynError::file(
-                    &source,
-                    0,
-                    format!(
-                        "no sample rate for column `{column}`: the file has no uniform t_s \
-                         column to infer it from; give the rate in Hz (--fs, fs=)"
-                    ),
-                ));
-            }
-        };
+        let fs_hz = col.sample_rate(fs_hz, min_record_rate_hz(), &source, column)?;
         Ok(Self {
             quantity,
             values: col.values,
@@ -275,6 +272,7 @@ pub fn compare(sim: &Simulation, records: &[MeasuredRecord]) -> Result<Validatio
                 )
             })?;
             let what = format!("measured record {} ({})", rec.source, rec.quantity.name());
+            crate::io::check_record_rate(&what, rec.fs_hz, min_record_rate_hz(), "")?;
             let (measured, resampled) = onto_grid(&what, &rec.values, rec.fs_hz, fs, n)?;
             let (ms, ss) = (SignalStats::of(&measured)?, SignalStats::of(simulated)?);
             let (aw_m, aw_s) = if rec.quantity == MeasuredQuantity::Driver {
@@ -287,6 +285,8 @@ pub fn compare(sim: &Simulation, records: &[MeasuredRecord]) -> Result<Validatio
             };
             let pm = welch(&measured, fs, &cfg)?;
             let ps = welch(simulated, fs, &cfg)?;
+            let difference = StatsDifference::of(&ss, &ms);
+            check_finite(&what, &ms, &difference, aw_m, &pm.density)?;
             Ok(RecordComparison {
                 quantity: rec.quantity,
                 source: rec.source.clone(),
@@ -299,7 +299,7 @@ pub fn compare(sim: &Simulation, records: &[MeasuredRecord]) -> Result<Validatio
                 duration_s,
                 measured: ms,
                 simulated: ss,
-                difference: StatsDifference::of(&ss, &ms),
+                difference,
                 aw_measured_m_s2: aw_m,
                 aw_simulated_m_s2: aw_s,
                 psd: PsdOverlay {
@@ -315,6 +315,44 @@ pub fn compare(sim: &Simulation, records: &[MeasuredRecord]) -> Result<Validatio
         fs_hz: fs,
         records: out,
     })
+}
+
+/// Refuse a comparison whose figures overflowed (a record of values near the largest double:
+/// its square and variance are infinite), naming the record and its largest value.
+fn check_finite(
+    what: &str,
+    ms: &SignalStats,
+    d: &StatsDifference,
+    aw: Option<f64>,
+    psd: &[f64],
+) -> Result<()> {
+    let figures = [
+        ms.max,
+        ms.min,
+        ms.mean,
+        ms.dispersion,
+        ms.std,
+        ms.rms,
+        d.max,
+        d.min,
+        d.mean,
+        d.dispersion,
+        d.std,
+        d.rms,
+        aw.unwrap_or(0.0),
+    ];
+    if figures.iter().chain(psd).all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    Err(BusdynError::signal(
+        what,
+        format!(
+            "its figures overflow (values from {:e} to {:e} m/s²: their squares exceed the \
+             largest double); a vertical acceleration of a road vehicle is far smaller — check \
+             the column and its unit",
+            ms.min, ms.max
+        ),
+    ))
 }
 
 /// The first `n` samples of a record at `fs_hz` (the run's rate): copied when the rates agree

@@ -22,7 +22,7 @@ pub use files::{
 };
 pub use road_csv::{profile_from_csv_reader, profile_from_csv_str, profile_to_csv_string};
 pub use road_file::{MAX_PROFILE_FILE_BYTES, ProfileFormat, profile_from_reader, write_profile};
-pub use signal::{SignalColumn, read_column, read_column_from};
+pub use signal::{SignalColumn, TimeColumn, check_record_rate, read_column, read_column_from};
 
 /// 1-based line of byte offset `byte` in `text` (for parser errors that give a byte span).
 pub(crate) fn line_of(text: &str, byte: usize) -> usize {

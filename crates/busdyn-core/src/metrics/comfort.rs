@@ -352,6 +352,18 @@ impl ComfortMetrics {
         let aw = stats::rms_of_sum(squares.total(), n);
         let mtvv_lin = mtvv_checked(&weighted, n_tau);
         let vdv_val = vdv_of(fourths.total(), fs_hz);
+        if !(aw.is_finite() && vdv_val.is_finite()) {
+            // Finite samples whose squares or fourth powers overflow (|a| above ~1e77 m/s²).
+            return Err(BusdynError::signal(
+                what,
+                format!(
+                    "the weighted figures overflow (a_w {aw}, VDV {vdv_val}): the record's values \
+                     (peak {peak_abs:e} m/s² weighted) are too large for their fourth powers; a \
+                     vertical acceleration of a road vehicle is far smaller — check the column \
+                     and its unit"
+                ),
+            ));
+        }
         let t4 = duration_s.powf(0.25);
         let ratio = |x: f64| (aw > 0.0).then(|| x / aw);
         let crest = ratio(peak_abs);

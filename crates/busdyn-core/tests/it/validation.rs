@@ -202,10 +202,31 @@ fn records_are_read_from_csv_with_their_sample_rate_and_reported_with_the_run() 
     // 1/dt from the t_s column, to the tolerance the comparison accepts as the same rate.
     assert!((rec.fs_hz - 1000.0).abs() < 1e-6, "{}", rec.fs_hz);
     assert_eq!(rec.values, sim.response.driver_acceleration());
-    // A given rate wins over the t_s column: here 2 kHz, so the record is resampled (and at
-    // 2 kHz it covers only half its duration: 1.5 s, shorter than the 3 s run).
-    let fast = MeasuredRecord::from_csv(
+    // A given rate must agree with the t_s column (one rule for records, issue 27: --fs 500
+    // silently overrode a uniform 1 kHz column).
+    let e = MeasuredRecord::from_csv(
         &path,
+        "acc_driver_m_s2",
+        Some(2000.0),
+        MeasuredQuantity::Driver,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("sim.csv") && e.contains("2000 Hz") && e.contains("disagrees"),
+        "{e}"
+    );
+    // Without a time column the given rate is the rate: here 2 kHz, so the record is resampled
+    // (and at 2 kHz it covers only half its duration: 1.5 s, shorter than the 3 s run).
+    let untimed = d.path().join("untimed.csv");
+    let csv = response_csv(&sim.response);
+    let body: Vec<&str> = csv
+        .lines()
+        .map(|l| l.split_once(',').map_or(l, |(_, rest)| rest))
+        .collect();
+    std::fs::write(&untimed, body.join("\n")).unwrap();
+    let fast = MeasuredRecord::from_csv(
+        &untimed,
         "acc_driver_m_s2",
         Some(2000.0),
         MeasuredQuantity::Driver,
@@ -215,7 +236,7 @@ fn records_are_read_from_csv_with_their_sample_rate_and_reported_with_the_run() 
     let e = compare(&sim, &[fast]).unwrap_err().to_string();
     assert!(e.contains("shorter than the run"), "{e}");
     let slow = MeasuredRecord::from_csv(
-        &path,
+        &untimed,
         "acc_front_axle_m_s2",
         Some(500.0),
         MeasuredQuantity::FrontAxle,
@@ -255,4 +276,100 @@ fn records_are_read_from_csv_with_their_sample_rate_and_reported_with_the_run() 
         MeasuredQuantity::NAMES.map(|n| n.parse::<MeasuredQuantity>().unwrap()),
         MeasuredQuantity::ALL
     );
+}
+
+/// A driver record of a sine at `f_hz` with a `t_s` column: `n` rows every `1/fs` s, times
+/// multiplied by `t_scale` (1000: a column in milliseconds), row `skip` left out.
+fn sine_record(fs: f64, n: usize, t_scale: f64, skip: Option<usize>) -> String {
+    let mut s = String::from("t_s,acc_driver_m_s2\n");
+    for k in (0..n).filter(|k| Some(*k) != skip) {
+        let t = k as f64 / fs;
+        s.push_str(&format!("{},{}\n", t * t_scale, (2.0 * PI * 2.0 * t).sin()));
+    }
+    s
+}
+
+#[test]
+fn one_rule_for_the_sample_rate_of_every_record() {
+    use busdyn_core::metrics::weighting::Weighting;
+    use busdyn_core::validation::min_record_rate_hz;
+    // 250 Hz = 2.5 × Wk's 100 Hz band-limiting frequency (the rule metrics applies).
+    assert_eq!(min_record_rate_hz(), Weighting::Wk.min_sample_rate_hz());
+    assert_eq!(min_record_rate_hz(), 250.0);
+    let d = tempfile::tempdir().unwrap();
+    let file = |name: &str, text: String| {
+        let p = d.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let read = |p: &std::path::Path, fs: Option<f64>| {
+        MeasuredRecord::from_csv(p, "acc_driver_m_s2", fs, MeasuredQuantity::Driver)
+    };
+    // The issue's 1, 10 and 50 Hz records: refused, not upsampled.
+    for fs in [1.0, 10.0, 50.0] {
+        let p = file("low.csv", sine_record(fs, 400, 1.0, None));
+        let e = read(&p, None).unwrap_err().to_string();
+        assert!(
+            e.contains(&format!("sample rate {fs} Hz is too low")) && e.contains("250 Hz"),
+            "{e}"
+        );
+    }
+    // 250 Hz itself is enough.
+    let p = file("ok.csv", sine_record(250.0, 1000, 1.0, None));
+    assert_eq!(read(&p, None).unwrap().fs_hz, 250.0);
+    // A t_s column in milliseconds reads as 1 Hz: refused with the hint.
+    let p = file("ms.csv", sine_record(1000.0, 1000, 1000.0, None));
+    let e = read(&p, None).unwrap_err().to_string();
+    assert!(
+        e.contains("1 Hz is too low") && e.contains("milliseconds"),
+        "{e}"
+    );
+    // One row missing: not uniform, at the line of the long step (row 500 is line 501, so
+    // the step ends on line 502), with --fs or without.
+    let p = file("gap.csv", sine_record(1000.0, 1000, 1.0, Some(500)));
+    for fs in [None, Some(1000.0)] {
+        let e = read(&p, fs).unwrap_err().to_string();
+        assert!(
+            e.contains("gap.csv:502") && e.contains("not uniform") && e.contains("2.0000e-3 s"),
+            "{e}"
+        );
+    }
+    // Records built in memory (Python arrays) meet the same minimum in the comparison.
+    let sim = run();
+    let e = compare(
+        &sim,
+        &[MeasuredRecord {
+            quantity: MeasuredQuantity::FrontAxle,
+            values: vec![0.0; 100],
+            fs_hz: 10.0,
+            source: "array".into(),
+        }],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("array") && e.contains("too low"), "{e}");
+}
+
+#[test]
+fn records_whose_figures_overflow_are_refused() {
+    // The issue's record of 1e300 values printed a_w inf and a difference of -inf.
+    let sim = run();
+    let e = compare(
+        &sim,
+        &[MeasuredRecord {
+            quantity: MeasuredQuantity::Driver,
+            values: vec![1e300; 4000],
+            fs_hz: 1000.0,
+            source: "huge.csv".into(),
+        }],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("huge.csv") && e.contains("overflow"), "{e}");
+    // busdyn metrics' route: the comfort figures refuse it too, instead of labelling inf.
+    use busdyn_core::metrics::{ComfortMetrics, Weighting};
+    let e = ComfortMetrics::compute(&vec![1e100; 4000], 1000.0, Weighting::Wk)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("overflow"), "{e}");
 }
