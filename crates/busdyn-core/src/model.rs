@@ -244,6 +244,7 @@ impl Model {
                 input_damping.set_column(j, &(l.e * l.damping));
             }
         }
+        check_conditioning(&p, &mass, &stiffness, &damping)?;
         let mass_inv = Mat6::from_diagonal(&mass.diagonal().map(|m| 1.0 / m));
         let mut a = Mat12::zeros();
         a.fixed_view_mut::<NQ, NQ>(0, NQ)
@@ -258,6 +259,18 @@ impl Model {
         let mut b1 = Mat12x2::zeros();
         b1.fixed_view_mut::<NQ, NU>(NQ, 0)
             .copy_from(&(mass_inv * input_damping));
+        if let Some(v) = a
+            .iter()
+            .chain(b0.iter())
+            .chain(b1.iter())
+            .find(|v| !v.is_finite())
+        {
+            return Err(BusdynError::invalid(
+                "vehicle parameters",
+                format!("a state-matrix entry of {v}"),
+                "parameters whose ratios (stiffness or damping over mass) are finite numbers",
+            ));
+        }
         Ok(Self {
             params: p,
             mass,
@@ -374,6 +387,92 @@ impl Model {
         ev
     }
 }
+
+/// Largest condition number (largest over smallest eigenvalue) the mass or the stiffness
+/// matrix may have. Double precision carries 16 digits; a model whose masses or stiffnesses
+/// span more than 10¹² leaves its slow modes to rounding (eigenvalues with positive real
+/// parts, damping ratios of −100 %, every mode named after the heaviest body). The IK-301's
+/// are about 5·10³ (M) and 10³ (K).
+pub const MAX_CONDITION: f64 = 1e12;
+
+/// Refuse parameters whose mass or stiffness matrix is too ill-conditioned for the model to
+/// mean anything numerically ([`MAX_CONDITION`]), naming the parameters at the extremes.
+fn check_conditioning(p: &BusParams, mass: &Mat6, stiffness: &Mat6, damping: &Mat6) -> Result<()> {
+    let names = ["m_d", "m_s", "m", "j_y", "m_fa", "m_ra"];
+    let m = mass.diagonal();
+    let (lo, hi) = (m.argmin(), m.argmax());
+    let cond_m = hi.1 / lo.1;
+    // Validated masses are finite and positive: the ratio is finite or +inf, never NaN.
+    if cond_m > MAX_CONDITION {
+        return Err(BusdynError::invalid(
+            format!(
+                "vehicle parameters (masses from {} = {:e} to {} = {:e})",
+                names[lo.0], lo.1, names[hi.0], hi.1
+            ),
+            format!("condition of M {cond_m:.1e}"),
+            format!(
+                "masses and inertia within a factor {MAX_CONDITION:e} of each other: beyond it \
+                 the model is numerically meaningless (its slow modes are rounding, so modes, \
+                 responses and runs would be noise)"
+            ),
+        ));
+    }
+    let ev = stiffness.symmetric_eigenvalues();
+    let (k_lo, k_hi) = (ev.min(), ev.max());
+    let cond_k = k_hi / k_lo;
+    if k_lo <= 0.0 || cond_k.is_nan() || cond_k > MAX_CONDITION {
+        let c = [
+            ("c_c", p.c_c),
+            ("c_s", p.c_s),
+            ("c_fa", p.c_fa),
+            ("c_ra", p.c_ra),
+            ("c_ft", p.c_ft),
+            ("c_rt", p.c_rt),
+        ];
+        let min = c.iter().min_by(|x, y| x.1.total_cmp(&y.1)).expect("six");
+        let max = c.iter().max_by(|x, y| x.1.total_cmp(&y.1)).expect("six");
+        return Err(BusdynError::invalid(
+            format!(
+                "vehicle parameters (stiffnesses from {} = {:e} to {} = {:e} N/m)",
+                min.0, min.1, max.0, max.1
+            ),
+            format!("condition of K {cond_k:.1e}"),
+            format!(
+                "a stiffness matrix with condition at most {MAX_CONDITION:e}: beyond it the \
+                 model is numerically meaningless (its static deflections and slow modes are \
+                 rounding)"
+            ),
+        ));
+    }
+    // Time scales: the eigenvalues of A lie between about ω_min²/β_max (a mode overdamped by
+    // the strongest damper) and max(ω_max, β_max), with ω² the eigenvalues of M^-½ K M^-½ and β
+    // those of M^-½ C M^-½; their spread is about S², S = max(ω_max, β_max)/ω_min.
+    let s_half = Mat6::from_diagonal(&m.map(|v| 1.0 / v.sqrt()));
+    let w2 = (s_half * stiffness * s_half).symmetric_eigenvalues();
+    let beta = (s_half * damping * s_half).symmetric_eigenvalues().max();
+    let (w_min, w_max) = (w2.min().max(0.0).sqrt(), w2.max().sqrt());
+    let spread = w_max.max(beta) / w_min;
+    if w_min <= 0.0 || spread.is_nan() || spread > MAX_TIME_SCALE_SPREAD {
+        return Err(BusdynError::invalid(
+            format!(
+                "vehicle parameters (undamped frequencies {w_min:.3e} to {w_max:.3e} rad/s, \
+                 damping rates up to {beta:.3e} 1/s)"
+            ),
+            format!("time-scale spread {spread:.1e}"),
+            format!(
+                "a fastest rate at most {MAX_TIME_SCALE_SPREAD:e} times the slowest frequency: \
+                 beyond it the model's eigenvalues span more than the 16 digits of a double and \
+                 it is numerically meaningless (check the dampings against the stiffnesses and \
+                 masses)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Largest ratio of the model's fastest rate (undamped frequency or damping rate) to its
+/// slowest undamped frequency (see [`Model::new`]); the IK-301's is about 25.
+pub const MAX_TIME_SCALE_SPREAD: f64 = 1e6;
 
 /// Static tyre loads [front, rear], N (docs/model.md, "Static tyre loads"): body weight at the CG,
 /// driver and seat at distance d ahead of it, each axle's own weight on its axle.

@@ -255,3 +255,81 @@ fn modes_reject_invalid_parameters() {
     let e = modes(&p).unwrap_err().to_string();
     assert!(e.contains("parameter m") && e.contains("positive"), "{e}");
 }
+
+#[test]
+fn numerically_meaningless_parameters_are_refused_with_the_reason() {
+    use busdyn_core::freq::eigen::state_eigen;
+    use busdyn_core::freq::frf::frf;
+    use busdyn_core::model::MAX_CONDITION;
+    use busdyn_core::{RunConfig, road, simulate};
+    // The IK-301's masses span 30 kg (seat) to 150 000 kg m² (J_y): condition 5 000.
+    let ik = BusParams::ik301();
+    assert_eq!(ik.j_y / ik.m_s, 5000.0);
+    assert!(Model::new(&ik).is_ok() && 5000.0 < MAX_CONDITION);
+    // The examples: m = 1e-300 gave positive real parts and damping -100 %, m = 1e300
+    // named every mode body bounce; frf exited 0.
+    for m in [1e-300, 1e300] {
+        let p = BusParams { m, ..ik };
+        for e in [
+            modes(&p).unwrap_err().to_string(),
+            frf(&p, 80.0, &[1.0, 10.0]).unwrap_err().to_string(),
+            simulate(&p, road::default_road(), &RunConfig::default())
+                .unwrap_err()
+                .to_string(),
+        ] {
+            assert!(
+                e.contains(&format!("m = {m:e}")) && e.contains("numerically meaningless"),
+                "{e}"
+            );
+        }
+    }
+    // A stiffness 10^-300 of the others: the condition of K.
+    let p = BusParams { c_fa: 1e-300, ..ik };
+    let e = modes(&p).unwrap_err().to_string();
+    assert!(
+        e.contains("c_fa = 1e-300") && e.contains("condition of K"),
+        "{e}"
+    );
+    // Unusual but meaningful: a 1 kg driver (condition 1.5e5) still has its modes.
+    let light = modes(&BusParams { m_d: 1.0, ..ik }).unwrap();
+    assert!(light.modes.iter().all(|m| m.eigenvalue_re < 0.0));
+    // A state matrix with a growing mode (the damping block's sign flipped: negative damping,
+    // which no passive model has) is refused wherever eigenvalues are taken.
+    let mut model = Model::new(&ik).unwrap();
+    for i in 6..12 {
+        for j in 6..12 {
+            model.a[(i, j)] = -model.a[(i, j)];
+        }
+    }
+    let e = state_eigen(&model).unwrap_err().to_string();
+    assert!(e.contains("positive real part"), "{e}");
+}
+
+#[test]
+fn a_damping_that_dwarfs_the_springs_is_refused() {
+    // The IK-301's spread: its strongest damping rate over its slowest undamped frequency
+    // (1.008 Hz, busdyn modes' undamped list) is small.
+    let ik = BusParams::ik301();
+    let model = Model::new(&ik).unwrap();
+    let w_min = 2.0 * std::f64::consts::PI * model.natural_frequencies_hz()[0];
+    assert!(
+        (w_min / (2.0 * std::f64::consts::PI) - 1.008).abs() < 1e-3,
+        "{w_min}"
+    );
+    // b_fa/m_fa bounds the front axle's damping rate from below: 107 1/s.
+    assert!(ik.b_fa / ik.m_fa / w_min < 100.0);
+    // b_fa = 1e300 N s/m printed overdamped driver modes and an empty shape.
+    let e = modes(&BusParams { b_fa: 1e300, ..ik })
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("time-scale spread") && e.contains("meaningless"),
+        "{e}"
+    );
+    // Ten times the damping is still a model.
+    let b = BusParams {
+        b_fa: 10.0 * ik.b_fa,
+        ..ik
+    };
+    assert!(modes(&b).is_ok());
+}
