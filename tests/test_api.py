@@ -199,7 +199,13 @@ def test_simulate_defaults_are_the_papers_nominal_run() -> None:
     assert run.road_description == busdyn.DEFAULT_ROAD_LABEL
     assert run.n_samples == 7001
     np.testing.assert_allclose(run.t, np.arange(7001) * 1e-3, rtol=1e-15)
-    assert np.all(run.state[0] == 0.0)
+    # At rest in static equilibrium on the road under the wheels at t = 0 (K q = F_k u(0),
+    # solved here with numpy), moving with the run's mean grade (negligible on this road).
+    model = busdyn.Model()
+    q0 = np.linalg.solve(model.stiffness, model.input_stiffness @ run.road[0])
+    np.testing.assert_allclose(run.state[0, :6], q0, rtol=1e-12, atol=1e-15)
+    assert np.all(np.abs(run.state[0, 6:]) < 1e-4)
+    assert run.road[0][1] == 0.0  # elevations referred to the road under the rear wheel
     assert run.static_loads == busdyn.Model().static_loads
     stats = run.solver_stats
     assert stats["accepted_steps"] == 7000 and stats["rejected_steps"] == 0
@@ -260,7 +266,7 @@ def test_metrics_and_warnings_of_a_run() -> None:
         "comfort", "skipped", "driver_acceleration", "front_axle_acceleration",
         "rear_axle_acceleration",
         "front_axle_load", "rear_axle_load", "spatial_damage_95", "seat_contact_min_n",
-        "seat_contact_loss_fraction", "dissipation", "events",
+        "seat_contact_loss_fraction", "dissipation", "events", "road",
     ]  # fmt: skip
     assert m == run.metrics()  # cached, same values
     assert m["comfort"]["weighting"] == "Wk" and m["comfort"]["n_samples"] == 7001

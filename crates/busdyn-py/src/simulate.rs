@@ -267,7 +267,8 @@ impl PySimulation {
         stack_vecs(py, &self.sim(py).response.acceleration)
     }
 
-    /// Road elevation under the (front, rear) wheel, shape (n_samples, 2), m — the input u.
+    /// Road elevation under the (front, rear) wheel, shape (n_samples, 2), m — the input u,
+    /// referred to the road under the rear wheel at t = 0 (`metrics()["road"]` has the datum).
     #[getter]
     fn road<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         let u = &self.run.input.samples[..self.run.states.len()];

@@ -16,7 +16,9 @@ pub use files::{
     InputScope, MAX_INPUT_BYTES, MAX_LINE_BYTES, MAX_TEXT_FILE_BYTES, check_distinct_outputs,
     io_error, read_bytes, read_text, write_bytes, write_err, write_file,
 };
-pub use signal::{SignalColumn, read_column, read_column_file, read_column_from};
+pub use signal::{
+    SignalColumn, TimeColumn, check_record_rate, read_column, read_column_file, read_column_from,
+};
 pub use table::ColumnData;
 
 /// 1-based line of byte offset `byte` in `text` (for parser errors that give a byte span).
