@@ -292,7 +292,7 @@ fn sine_record(fs: f64, n: usize, t_scale: f64, skip: Option<usize>) -> String {
 #[test]
 fn one_rule_for_the_sample_rate_of_every_record() {
     use busdyn_core::metrics::weighting::Weighting;
-    use busdyn_core::validation::min_record_rate_hz;
+    use busdyn_core::record_comparison::min_record_rate_hz;
     // 250 Hz = 2.5 × Wk's 100 Hz band-limiting frequency (the rule metrics applies).
     assert_eq!(min_record_rate_hz(), Weighting::Wk.min_sample_rate_hz());
     assert_eq!(min_record_rate_hz(), 250.0);
