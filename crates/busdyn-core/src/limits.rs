@@ -183,6 +183,22 @@ pub fn fmt_bytes(b: f64) -> String {
     format!("{v:.1} {}", units[i])
 }
 
+/// Highest sample rate of a signal, Hz (vibration records run at 0.1–50 kHz).
+pub const MAX_SAMPLE_RATE_HZ: f64 = 1e7;
+
+/// Refuse a sample rate that is not a finite number of hertz in (0, [`MAX_SAMPLE_RATE_HZ`]]
+/// (the check every metric and every record reader applies), naming `what` it belongs to.
+pub fn check_sample_rate(what: &str, fs_hz: f64) -> Result<()> {
+    if !(fs_hz.is_finite() && fs_hz > 0.0 && fs_hz <= MAX_SAMPLE_RATE_HZ) {
+        return Err(BusdynError::invalid(
+            format!("sample rate fs_hz for {what}"),
+            fs_hz,
+            format!("a value in (0, {MAX_SAMPLE_RATE_HZ:e}] Hz"),
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

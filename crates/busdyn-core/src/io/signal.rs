@@ -54,7 +54,7 @@ impl SignalColumn {
         if let Some(g) = given_hz {
             let what = format!("record {source}");
             check_record_rate(&what, g, 0.0, "")?;
-            crate::metrics::check_sample_rate(&what, g)?;
+            crate::limits::check_sample_rate(&what, g)?;
         }
         let from_time = match &self.time {
             None => None,

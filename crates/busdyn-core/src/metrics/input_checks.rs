@@ -34,20 +34,12 @@ pub(crate) fn signal(what: &str, x: &[f64], min: usize, why: &str) -> Result<()>
     finite(what, x)
 }
 
-/// Rejects a sample rate that is not a finite number of hertz in (0, [`MAX_SAMPLE_RATE_HZ`]].
+/// Rejects a sample rate that is not a finite number of hertz in
+/// (0, [`MAX_SAMPLE_RATE_HZ`](crate::limits::MAX_SAMPLE_RATE_HZ)] (the rule's home is `limits`,
+/// below the readers that apply it too).
 pub(crate) fn sample_rate(what: &str, fs_hz: f64) -> Result<()> {
-    if !(fs_hz.is_finite() && fs_hz > 0.0 && fs_hz <= MAX_SAMPLE_RATE_HZ) {
-        return Err(BusdynError::invalid(
-            format!("sample rate fs_hz for {what}"),
-            fs_hz,
-            format!("a value in (0, {MAX_SAMPLE_RATE_HZ:e}] Hz"),
-        ));
-    }
-    Ok(())
+    crate::limits::check_sample_rate(what, fs_hz)
 }
-
-/// Highest sample rate of a signal, Hz (vibration records run at 0.1–50 kHz).
-pub const MAX_SAMPLE_RATE_HZ: f64 = 1e7;
 
 /// Rejects a parameter that is not a finite positive number.
 pub(crate) fn positive(name: &str, value: f64, unit: &str) -> Result<()> {

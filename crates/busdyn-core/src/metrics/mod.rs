@@ -27,11 +27,6 @@ mod reduce;
 
 pub use comfort::ComfortMetrics;
 
-/// Refuse a sample rate that is not a finite number of hertz in (0, 10⁷] (the check every
-/// metric applies), naming `what` it belongs to.
-pub fn check_sample_rate(what: &str, fs_hz: f64) -> crate::Result<()> {
-    input_checks::sample_rate(what, fs_hz)
-}
 pub use comfort_label::ComfortLabel;
 pub use psd::{Detrend, Psd, WelchConfig, Window, welch};
 pub use road_load::{AxleLoadMetrics, spatial_damage_95};
