@@ -200,11 +200,14 @@ def test_simulate_defaults_are_the_papers_nominal_run() -> None:
     assert run.n_samples == 7001
     np.testing.assert_allclose(run.t, np.arange(7001) * 1e-3, rtol=1e-15)
     # At rest in static equilibrium on the road under the wheels at t = 0 (K q = F_k u(0),
-    # solved here with numpy), moving with the run's mean grade (negligible on this road).
+    # solved here with numpy), moving with the run's mean grade: a rigid heave at the rate of
+    # the least-squares lines through the two wheels' road inputs (numpy's polyfit).
     model = busdyn.Model()
     q0 = np.linalg.solve(model.stiffness, model.input_stiffness @ run.road[0])
     np.testing.assert_allclose(run.state[0, :6], q0, rtol=1e-12, atol=1e-15)
-    assert np.all(np.abs(run.state[0, 6:]) < 1e-4)
+    rate = np.mean([np.polyfit(run.t, run.road[:, j], 1)[0] for j in (0, 1)])
+    heave = [rate, rate, rate, 0.0, rate, rate]
+    np.testing.assert_allclose(run.state[0, 6:], heave, rtol=1e-9, atol=1e-15)
     assert run.road[0][1] == 0.0  # elevations referred to the road under the rear wheel
     assert run.static_loads == busdyn.Model().static_loads
     stats = run.solver_stats
