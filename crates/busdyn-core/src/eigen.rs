@@ -2,7 +2,7 @@
 //! matrix (nalgebra 0.35 has no non-symmetric eigenvectors). Everything else in the frequency
 //! domain works on the plain nalgebra results returned here.
 
-use nalgebra::{Complex, SMatrix, SVector};
+use nalgebra::{Complex, DMatrix, DVector, SMatrix, SVector};
 
 use crate::error::{BusdynError, Result};
 
@@ -20,6 +20,45 @@ pub struct EigenDecomposition<const N: usize> {
 ///
 /// Errors if `a` holds a non-finite entry or the QR iteration does not converge.
 pub fn decompose<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<EigenDecomposition<N>> {
+    let (values, vectors) = faer_eigen(N, a.as_slice())?;
+    Ok(EigenDecomposition {
+        values: SVector::from_column_slice(&values),
+        vectors: SMatrix::from_column_slice(&vectors),
+    })
+}
+
+/// Eigenvalues and right eigenvectors of a real matrix of any size (a vehicle from parts).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynamicEigenDecomposition {
+    /// Eigenvalues λ_i, in the unit of A (1/s for a state matrix).
+    pub values: DVector<Complex<f64>>,
+    /// Right eigenvectors, column i for λ_i, each of unit 2-norm.
+    pub vectors: DMatrix<Complex<f64>>,
+}
+
+/// Eigenvalues and column-major unit eigenvectors, as faer gives them.
+type FaerEigen = (Vec<Complex<f64>>, Vec<Complex<f64>>);
+
+/// [`decompose`] for a square matrix of any size: the same faer computation.
+pub fn decompose_dynamic(a: &DMatrix<f64>) -> Result<DynamicEigenDecomposition> {
+    let n = a.nrows();
+    if a.ncols() != n {
+        return Err(BusdynError::invalid(
+            "matrix for the eigen-decomposition",
+            format!("{n} x {}", a.ncols()),
+            "a square matrix",
+        ));
+    }
+    let (values, vectors) = faer_eigen(n, a.as_slice())?;
+    Ok(DynamicEigenDecomposition {
+        values: DVector::from_vec(values),
+        vectors: DMatrix::from_vec(n, n, vectors),
+    })
+}
+
+/// faer's EVD of the column-major `n × n` matrix `a`: eigenvalues and unit eigenvectors
+/// (column-major).
+fn faer_eigen(n: usize, a: &[f64]) -> Result<FaerEigen> {
     if let Some(v) = a.iter().find(|v| !v.is_finite()) {
         return Err(BusdynError::invalid(
             "matrix entry for the eigen-decomposition",
@@ -27,22 +66,26 @@ pub fn decompose<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<EigenDecompos
             "finite numbers (check the vehicle parameters)",
         ));
     }
-    let m = faer::Mat::<f64>::from_fn(N, N, |i, j| a[(i, j)]);
+    let m = faer::Mat::<f64>::from_fn(n, n, |i, j| a[i + n * j]);
     let evd = m.eigen().map_err(|e| BusdynError::Numerical {
         what: "eigen-decomposition".into(),
         message: format!("{e:?}"),
     })?;
     let s = evd.S().column_vector();
     let u = evd.U();
-    let values = SVector::<Complex<f64>, N>::from_fn(|i, _| s[i]);
-    let mut vectors = SMatrix::<Complex<f64>, N, N>::from_fn(|i, j| u[(i, j)]);
-    for mut col in vectors.column_iter_mut() {
+    let values = (0..n).map(|i| s[i]).collect();
+    let mut vectors = Vec::with_capacity(n * n);
+    for j in 0..n {
+        let col: Vec<Complex<f64>> = (0..n).map(|i| u[(i, j)]).collect();
         let norm = col.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
-        if norm > 0.0 {
-            col /= Complex::new(norm, 0.0);
-        }
+        let scale = if norm > 0.0 {
+            Complex::new(norm, 0.0)
+        } else {
+            Complex::new(1.0, 0.0)
+        };
+        vectors.extend(col.into_iter().map(|c| c / scale));
     }
-    Ok(EigenDecomposition { values, vectors })
+    Ok((values, vectors))
 }
 
 /// Largest real part, relative to the Frobenius norm of the state matrix, that an eigenvalue of

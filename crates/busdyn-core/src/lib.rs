@@ -21,8 +21,9 @@
 //! 2. `io`: file plumbing (bounded reads, atomic writes, keyed TOML/JSON, CSV tables).
 //! 3. `metrics`: ISO 2631-1 comfort, road load and statistics of sampled signals.
 //! 4. `road`: profiles, their synthesis, filters, analysis and file formats.
-//! 5. `params`, `model`, `eigen`, `nonlinear`: the bus, its equations of motion and the
-//!    eigen-decomposition of its state matrix (faer).
+//! 5. `params`, `model`, `eigen`, `parts`, `nonlinear`: the bus, its equations of motion, the
+//!    eigen-decomposition of its state matrix (faer) and any in-plane vehicle from a list of
+//!    parts.
 //! 6. `excitation`, `block`, `solver`, `energy`, `run`: one run in the time domain.
 //! 7. `vehicle`: a bus with its nonlinear settings, loaded from one file.
 //! 8. `run_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs and of the model.
@@ -45,6 +46,7 @@ pub mod model;
 pub mod nonlinear;
 pub mod paper;
 pub mod params;
+pub mod parts;
 pub mod recommend;
 pub mod record_comparison;
 pub mod road;

@@ -21,6 +21,8 @@ mod model;
 mod nonlinear;
 mod nonlinear_params;
 mod params;
+mod parts;
+mod parts_refusals;
 mod recommend;
 mod record_comparison;
 mod road;
