@@ -13,6 +13,7 @@ mod assembly;
 mod builder;
 mod check;
 mod file;
+mod road_inputs;
 mod shipped;
 
 pub use assembly::{Assembly, Coordinate, StaticState, Tyre};

@@ -1,4 +1,4 @@
-use nalgebra::{DMatrix, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::{Integrator, SolverStats};
 use crate::error::{BusdynError, Result};
@@ -92,28 +92,10 @@ impl<const N: usize, const M: usize> Foh<N, M> {
         b1: &SMatrix<f64, N, M>,
         step_s: f64,
     ) -> Result<Self> {
-        if !(step_s.is_finite() && step_s > 0.0) {
-            return Err(BusdynError::invalid(
-                "time step (s)",
-                step_s,
-                "a positive finite step",
-            ));
-        }
         let b_shift = b0 + a * b1;
-        // The block is built once per parameter set, so a heap matrix costs nothing here.
-        let nb = N + 2 * M;
-        let mut blk = DMatrix::<f64>::zeros(nb, nb);
-        blk.view_mut((0, 0), (N, N)).copy_from(&(a * step_s));
-        blk.view_mut((0, N), (N, M)).copy_from(&(b_shift * step_s));
-        blk.view_mut((N, N + M), (M, M))
-            .copy_from(&DMatrix::<f64>::identity(M, M));
-        let e = blk.exp();
-        if e.iter().any(|v| !v.is_finite()) {
-            return Err(BusdynError::Numerical {
-                what: "matrix exponential".into(),
-                message: format!("non-finite result for step {step_s} s"),
-            });
-        }
+        let e = super::exact_n::block_exponential(N, M, step_s, &|i, j| a[(i, j)], &|i, j| {
+            b_shift[(i, j)]
+        })?;
         let phi = SMatrix::<f64, N, N>::from_fn(|i, j| e[(i, j)]);
         let gamma0 = SMatrix::<f64, N, M>::from_fn(|i, j| e[(i, N + j)]);
         let gamma1 = SMatrix::<f64, N, M>::from_fn(|i, j| e[(i, N + M + j)]);

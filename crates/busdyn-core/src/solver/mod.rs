@@ -5,6 +5,7 @@
 
 mod dopri5;
 mod exact;
+mod exact_n;
 mod rk4;
 pub mod stability;
 
@@ -13,6 +14,7 @@ use std::str::FromStr;
 pub use dopri5::Dopri5;
 pub(crate) use exact::avx2_available;
 pub use exact::{Exact, Foh, FohDiscretisation, SampleSink};
+pub use exact_n::FohDynamic;
 pub use rk4::Rk4;
 
 use crate::error::{BusdynError, Result};

@@ -37,6 +37,7 @@ mod road_tracks;
 mod run_metrics;
 mod solver_stability;
 mod solvers;
+mod solvers_parts;
 mod source_scan;
 mod sweep;
 mod sweep_scale;
