@@ -15,6 +15,7 @@ mod check;
 mod file;
 mod road_inputs;
 mod shipped;
+mod vary;
 
 pub use assembly::{Assembly, Coordinate, StaticState, Tyre};
 pub use builder::PartsBuilder;

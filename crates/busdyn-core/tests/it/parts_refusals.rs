@@ -248,3 +248,19 @@ fn the_builder_keeps_the_same_rules_and_names_the_part() {
         .to_string();
     assert!(e.contains("free") && e.contains("pitch of \"body\""), "{e}");
 }
+
+#[test]
+fn one_value_changes_by_its_key_and_is_checked_again() {
+    let p = VehicleParts::from_toml_str(BASE, "test.toml").unwrap();
+    let q = p.with_value("rear_corner.damping_n_s_m", 3000.0).unwrap();
+    assert_eq!(q.link("rear_corner").unwrap().damping_n_s_m, 3000.0);
+    assert_eq!(p.link("rear_corner").unwrap().damping_n_s_m, 2000.0);
+    let q = q.with_value("body.pitch_inertia_kg_m2", 1200.0).unwrap();
+    assert_eq!(q.body("body").unwrap().pitch_inertia_kg_m2, Some(1200.0));
+    let e = |k: &str, v: f64| p.with_value(k, v).unwrap_err().to_string();
+    assert!(e("front_axle.mass_kg", -1.0).contains("body \"front_axle\" mass_kg (kg) = -1"));
+    assert!(e("front_axle.stiffness_n_m", 1.0).contains("a body's mass_kg, x_m"));
+    assert!(e("tag.damping_n_s_m", 1.0).contains("body, front_axle, front_suspension"));
+    assert!(e("damping", 1.0).contains("<part name>.<field>"));
+    assert!(e("rear_corner.stiffness_n_m", 0.0).contains("free"));
+}
