@@ -384,6 +384,13 @@ fn fmt_num(v: f64) -> String {
     format!("{v:?}")
 }
 
+/// Check `value` for the parameter `name` against the range a parameter file allows (masses
+/// positive, damping non-negative, …; the seat position's bounds need the whole vehicle, see
+/// [`BusParams::validate`]).
+pub fn check_param(name: &str, value: f64) -> Result<()> {
+    check_one(param_info(name).ok_or_else(|| unknown_param(name))?, value)
+}
+
 fn check_one(p: &ParamInfo, v: f64) -> Result<()> {
     let allowed = if !v.is_finite() {
         "a finite number"

@@ -280,3 +280,53 @@ fn linear_only_commands_refuse_the_nonlinear_table_saying_which_commands_take_it
         assert!(!stderr(&o).contains("busdyn_core::"), "{}", stderr(&o));
     }
 }
+
+#[test]
+fn sweep_axes_that_change_nothing_or_leave_the_file_range_are_refused() {
+    // Issue 27: without [nonlinear] the blow-off settings are not read (three identical rows).
+    let o = busdyn(&["sweep", "--vary", "blowoff_ratio=0.2,0.5,5"]);
+    refused(
+        &o,
+        &[
+            "sweep axis blowoff_ratio = 0.2,0.5,5",
+            "front_blowoff_ratio changes nothing",
+            "blowoff_velocity_m_s",
+        ],
+    );
+    assert!(stdout(&o).is_empty(), "{}", stdout(&o));
+    let o = busdyn(&["sweep", "--vary", "blowoff_velocity_m_s=0.1,0.5"]);
+    refused(&o, &["changes nothing", "blowoff_ratio other than 1"]);
+    // pct: needs the file to set the value (bump_stop_gap_m did already; ratios now too).
+    let o = busdyn(&["sweep", "--vary", "rebound_ratio=pct:-50,50"]);
+    refused(
+        &o,
+        &[
+            "rebound_ratio = pct:-50,50",
+            "leaves front_rebound_ratio unset",
+            "abs:",
+        ],
+    );
+    // With a blow-off velocity in the file the ratio is read and checked against [0, 1].
+    let file = params_file(
+        "blowoff.toml",
+        "preset = \"ik301\"\n[nonlinear.front]\nblowoff_velocity_m_s = 0.3\n\
+         [nonlinear.rear]\nblowoff_velocity_m_s = 0.3\n",
+    );
+    let o = busdyn(&[
+        "sweep",
+        "--params",
+        &file,
+        "--vary",
+        "blowoff_ratio=0.2,0.5,5",
+    ]);
+    refused(
+        &o,
+        &[
+            "sweep axis blowoff_ratio value = 5",
+            "[0, 1]",
+            "parameter file",
+        ],
+    );
+    let o = busdyn(&["sweep", "--vary", "c_fa=abs:0"]);
+    refused(&o, &["sweep axis c_fa value = 0", "a positive number"]);
+}

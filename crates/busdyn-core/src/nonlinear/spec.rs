@@ -221,6 +221,36 @@ impl SuspensionNonlinear {
         })
     }
 
+    /// Whether the model reads the numeric setting `key` given the link's other settings;
+    /// `Err` says what it needs to be read (a blow-off ratio without a blow-off velocity, or a
+    /// stop stiffness without its gap, changes nothing).
+    pub fn reads(&self, key: &str) -> std::result::Result<(), &'static str> {
+        let (needed, why) = match key {
+            "rebound_ratio" => (
+                self.damper_table.is_none(),
+                "a damper_table replaces it (the table holds the asymmetry)",
+            ),
+            "blowoff_ratio" => (
+                self.blowoff_velocity_m_s.is_some(),
+                "it acts only beyond a blowoff_velocity_m_s, which the vehicle leaves unset",
+            ),
+            "blowoff_velocity_m_s" => (
+                self.blowoff_ratio != 1.0,
+                "it acts only with a blowoff_ratio other than 1, and the vehicle's is 1 (no blow-off)",
+            ),
+            "bump_stop_stiffness_n_m" => (
+                self.bump_stop_gap_m.is_some(),
+                "it acts only beyond a bump_stop_gap_m, which the vehicle leaves unset",
+            ),
+            "rebound_stop_stiffness_n_m" => (
+                self.rebound_stop_gap_m.is_some(),
+                "it acts only beyond a rebound_stop_gap_m, which the vehicle leaves unset",
+            ),
+            _ => (true, ""),
+        };
+        if needed { Ok(()) } else { Err(why) }
+    }
+
     /// True if every setting is the linear default.
     pub fn is_linear(&self) -> bool {
         self.rebound_ratio == 1.0
@@ -234,30 +264,13 @@ impl SuspensionNonlinear {
     /// Check every value; errors carry the key that is wrong.
     fn validate(&self, prefix: &str) -> std::result::Result<(), (&'static str, BusdynError)> {
         let name = |k: &str| format!("nonlinear {prefix}.{k}");
-        let pos = |key: &'static str, v: f64, allowed: &str| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err((key, BusdynError::invalid(name(key), v, allowed)))
-            }
+        let pos = |key: &'static str, v: f64| {
+            check_key(key, v).map_err(|allowed| (key, BusdynError::invalid(name(key), v, allowed)))
         };
-        pos(
-            "rebound_ratio",
-            self.rebound_ratio,
-            "a positive finite ratio (1 = symmetric; bus dampers 2 to 4)",
-        )?;
-        if !(self.blowoff_ratio.is_finite() && (0.0..=1.0).contains(&self.blowoff_ratio)) {
-            return Err((
-                "blowoff_ratio",
-                BusdynError::invalid(
-                    name("blowoff_ratio"),
-                    self.blowoff_ratio,
-                    "a slope ratio in [0, 1] (1 = no blow-off)",
-                ),
-            ));
-        }
+        pos("rebound_ratio", self.rebound_ratio)?;
+        pos("blowoff_ratio", self.blowoff_ratio)?;
         match self.blowoff_velocity_m_s {
-            Some(v) => pos("blowoff_velocity_m_s", v, "a positive finite velocity, m/s")?,
+            Some(v) => pos("blowoff_velocity_m_s", v)?,
             None if self.blowoff_ratio != 1.0 => {
                 return Err((
                     "blowoff_velocity_m_s",
@@ -286,12 +299,8 @@ impl SuspensionNonlinear {
         ] {
             match (gap, k) {
                 (Some(g), Some(k)) => {
-                    pos(
-                        gap_key,
-                        g,
-                        "a positive finite travel from static equilibrium, m",
-                    )?;
-                    pos(k_key, k, "a positive finite stiffness, N/m")?;
+                    pos(gap_key, g)?;
+                    pos(k_key, k)?;
                 }
                 (Some(_), None) => {
                     return Err((
@@ -400,6 +409,32 @@ pub(crate) fn spring_law_table(t: &SpringTable, prefix: &str) -> Result<Table> {
     Ok(table)
 }
 
+/// The range rule of the numeric suspension setting `key`, the one the parameter file and
+/// sweep axes share: `Err` says what is allowed.
+fn check_key(key: &str, v: f64) -> std::result::Result<(), &'static str> {
+    let (ok, allowed) = match key {
+        "blowoff_ratio" => (
+            (0.0..=1.0).contains(&v),
+            "a slope ratio in [0, 1] (1 = no blow-off)",
+        ),
+        "rebound_ratio" => (
+            v > 0.0,
+            "a positive finite ratio (1 = symmetric; bus dampers 2 to 4)",
+        ),
+        "blowoff_velocity_m_s" => (v > 0.0, "a positive finite velocity, m/s"),
+        "bump_stop_gap_m" | "rebound_stop_gap_m" => (
+            v > 0.0,
+            "a positive finite travel from static equilibrium, m",
+        ),
+        _ => (v > 0.0, "a positive finite stiffness, N/m"),
+    };
+    if ok && v.is_finite() {
+        Ok(())
+    } else {
+        Err(allowed)
+    }
+}
+
 enum FieldMut<'a> {
     Plain(&'a mut f64),
     Opt(&'a mut Option<f64>),
@@ -482,6 +517,33 @@ impl Nonlinear {
             "rebound_stop_stiffness_n_m" => s.rebound_stop_stiffness_n_m,
             _ => None,
         }
+    }
+
+    /// The value a relative (`pct:`, `scale:`) change of setting `name` refers to: its value
+    /// when the vehicle sets it, `None` when it is unset (an optional setting not given, or a
+    /// ratio at its neutral 1, which is what a file leaving it out means).
+    pub fn relative_base(&self, name: &str) -> Option<f64> {
+        let (_, info) = nonlinear_param_info(name)?;
+        let v = self.get(name)?;
+        let neutral = matches!(info.key, "rebound_ratio" | "blowoff_ratio") && v == 1.0;
+        (!neutral).then_some(v)
+    }
+
+    /// Whether the model reads the setting `name` given the vehicle's other settings (see
+    /// [`SuspensionNonlinear::reads`]); `Err` says why it does not.
+    pub fn reads(&self, name: &str) -> std::result::Result<(), &'static str> {
+        let (susp, info) = nonlinear_param_info(name).ok_or("it is no nonlinear setting")?;
+        self.suspension(susp).expect("known").reads(info.key)
+    }
+
+    /// Check `value` for the setting `name` against the range a parameter file allows
+    /// (`blowoff_ratio` in [0, 1], travels and stiffnesses positive, …), naming it as
+    /// `nonlinear front.blowoff_ratio`.
+    pub fn check_value(name: &str, value: f64) -> Result<()> {
+        let (susp, info) = nonlinear_param_info(name).ok_or_else(|| unknown(name))?;
+        check_key(info.key, value).map_err(|allowed| {
+            BusdynError::invalid(format!("nonlinear {susp}.{}", info.key), value, allowed)
+        })
     }
 
     /// Set the numeric setting called `name` (not validated; call [`Nonlinear::validate`]).

@@ -313,16 +313,9 @@ impl Axis {
     /// Apply value `i` of this axis to `params` (parameter axes only); `base` holds the values
     /// per cent and scale changes refer to.
     pub fn apply_params(&self, i: usize, base: &BusParams, params: &mut BusParams) -> Result<()> {
-        if let (Target::Params(names), AxisValues::Numbers(values)) = (&self.target, &self.values) {
-            let v = values[i];
+        if let Target::Params(names) = &self.target {
             for n in names {
-                let b = base.get(n).expect("known parameter");
-                let new = match self.mode {
-                    ValueMode::Percent => b * (1.0 + v / 100.0),
-                    ValueMode::Scale => b * v,
-                    ValueMode::Absolute => v,
-                };
-                params.set(n, new)?;
+                params.set(n, self.value_of(i, n, base.get(n))?)?;
             }
         }
         Ok(())
@@ -331,29 +324,138 @@ impl Axis {
     /// Apply value `i` of this axis to the nonlinear settings `nl` (nonlinear axes only);
     /// `base` holds the values per cent and scale changes refer to.
     pub fn apply_nonlinear(&self, i: usize, base: &Nonlinear, nl: &mut Nonlinear) -> Result<()> {
-        if let (Target::Nonlinear(names), AxisValues::Numbers(values)) =
-            (&self.target, &self.values)
-        {
-            let v = values[i];
+        if let Target::Nonlinear(names) = &self.target {
             for n in names {
-                let new = match (self.mode, base.get(n)) {
-                    (ValueMode::Absolute, _) => v,
-                    (ValueMode::Percent, Some(b)) => b * (1.0 + v / 100.0),
-                    (ValueMode::Scale, Some(b)) => b * v,
-                    (_, None) => {
-                        return Err(BusdynError::invalid(
-                            format!("sweep axis {}", self.name),
-                            format!(
-                                "a relative change of {n}, which the base vehicle leaves unset"
-                            ),
-                            "absolute values (abs:) or a base value for it in the [nonlinear] table",
-                        ));
-                    }
-                };
-                nl.set(n, new)?;
+                nl.set(n, self.value_of(i, n, base.relative_base(n))?)?;
             }
         }
         Ok(())
+    }
+
+    /// The value setting `n` takes at value `i` of this axis, from its base value `base`
+    /// (`None`: unset, which only absolute values may replace).
+    fn value_of(&self, i: usize, n: &str, base: Option<f64>) -> Result<f64> {
+        let v = match &self.values {
+            AxisValues::Numbers(v) => v[i],
+            AxisValues::Classes(_) => unreachable!("parameter axes hold numbers"),
+        };
+        match (self.mode, base) {
+            (ValueMode::Absolute, _) => Ok(v),
+            (ValueMode::Percent, Some(b)) => Ok(b * (1.0 + v / 100.0)),
+            (ValueMode::Scale, Some(b)) => Ok(b * v),
+            (_, None) => Err(BusdynError::invalid(
+                format!("sweep axis {}", self.name),
+                self.values_text(),
+                format!(
+                    "absolute values (abs:) or a base value for it in the [nonlinear] table: a \
+                     relative change needs one, and the base vehicle leaves {n} unset"
+                ),
+            )),
+        }
+    }
+
+    /// Refuse this axis, before any case runs, when it cannot change the model — a nonlinear
+    /// setting the model does not read (a blow-off ratio without a blow-off velocity, a stop
+    /// stiffness without its gap) whatever the other axes `axes` set, a relative change of an
+    /// unset setting, or relative changes of a zero base value — or when one of its values
+    /// leaves the range a parameter file allows for the setting.
+    pub fn check_against(&self, params: &BusParams, base: &Nonlinear, axes: &[Axis]) -> Result<()> {
+        let names = match &self.target {
+            Target::Params(n) | Target::Nonlinear(n) => n,
+            _ => return Ok(()),
+        };
+        let nonlinear = matches!(self.target, Target::Nonlinear(_));
+        for n in names {
+            if nonlinear {
+                self.check_read(n, base, axes)?;
+            }
+            let b = if nonlinear {
+                base.relative_base(n)
+            } else {
+                params.get(n)
+            };
+            let mut values = Vec::with_capacity(self.len());
+            for i in 0..self.len() {
+                let new = self.value_of(i, n, b)?;
+                let range = if nonlinear {
+                    Nonlinear::check_value(n, new)
+                } else {
+                    crate::params::check_param(n, new)
+                };
+                range.map_err(|e| self.value_error(i, n, new, e))?;
+                values.push(new);
+            }
+            if values.len() > 1 && values.iter().all(|v| *v == values[0]) {
+                return Err(BusdynError::invalid(
+                    format!("sweep axis {}", self.name),
+                    self.values_text(),
+                    format!(
+                        "values that change {n}: every value gives {n} = {} (relative changes \
+                         of a base value {} change nothing; give abs: values)",
+                        values[0],
+                        b.unwrap_or(f64::NAN)
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Refuse a nonlinear axis on `n` when the model reads `n` neither with the base settings
+    /// nor with any value another axis of `axes` gives (one other setting decides, so trying
+    /// each other axis's values one at a time covers every combination).
+    fn check_read(&self, n: &str, base: &Nonlinear, axes: &[Axis]) -> Result<()> {
+        let Err(why) = base.reads(n) else {
+            return Ok(());
+        };
+        for other in axes.iter().filter(|a| !std::ptr::eq(*a, self)) {
+            for i in 0..other.len() {
+                let mut nl = base.clone();
+                if other.apply_nonlinear(i, base, &mut nl).is_ok() && nl.reads(n).is_ok() {
+                    return Ok(());
+                }
+            }
+        }
+        Err(BusdynError::invalid(
+            format!("sweep axis {}", self.name),
+            self.values_text(),
+            format!(
+                "a setting the model reads: {n} changes nothing because {why}; give the vehicle \
+                 what it needs in the [nonlinear] table of the parameter file \
+                 (docs/nonlinear.md), or vary that setting too"
+            ),
+        ))
+    }
+
+    /// The error for value `i` of this axis giving setting `n` the value `new`, outside the
+    /// range `e` states.
+    fn value_error(&self, i: usize, n: &str, new: f64, e: BusdynError) -> BusdynError {
+        let allowed = match &e {
+            BusdynError::InvalidValue { name, allowed, .. } => format!("{name}: {allowed}"),
+            other => other.to_string(),
+        };
+        let gives = if self.mode == ValueMode::Absolute {
+            String::new()
+        } else {
+            format!("it gives {n} = {new}, but ")
+        };
+        BusdynError::invalid(
+            format!("sweep axis {} value", self.name),
+            self.value_label(i),
+            format!("{gives}{allowed} (the range a parameter file allows)"),
+        )
+    }
+
+    /// The values as text for messages (`0.2,0.5,5`), cut when long.
+    fn values_text(&self) -> String {
+        let all: Vec<String> = (0..self.len()).map(|i| self.value_label(i)).collect();
+        let prefix = match (&self.target, self.mode) {
+            (Target::Params(_) | Target::Nonlinear(_), ValueMode::Percent) => "pct:",
+            (Target::Params(_) | Target::Nonlinear(_), ValueMode::Scale) => "scale:",
+            (Target::Params(_), ValueMode::Absolute) => "abs:",
+            _ => "",
+        };
+        short(&format!("{prefix}{}", all.join(",")))
     }
 
     /// The header label of this axis in result tables (`stiffness_pct`, `c_fa_n_m` for absolute

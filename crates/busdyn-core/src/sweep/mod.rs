@@ -584,6 +584,9 @@ impl Plan {
         spec.params.validate()?;
         nonlinear.validate()?;
         check_distinct(&spec.axes)?;
+        for a in &spec.axes {
+            a.check_against(&spec.params, nonlinear, &spec.axes)?;
+        }
         Ok(())
     }
 

@@ -37,4 +37,5 @@ mod solver_stability;
 mod solvers;
 mod source_scan;
 mod sweep;
+mod sweep_axis_checks;
 mod sweep_scale;

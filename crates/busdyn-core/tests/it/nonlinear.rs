@@ -474,7 +474,7 @@ fn sweeps_vary_nonlinear_settings_through_the_same_solver_dispatch() {
         e.contains("front_bump_stop_gap_m") && e.contains("abs:"),
         "{e}"
     );
-    // And a bad absolute value is the case's error, with its coordinates.
+    // And a bad absolute value is refused before any case runs, naming the axis.
     let spec = SweepSpec {
         axes: vec![Axis::parse("rebound_ratio=-1").unwrap()],
         ..spec
@@ -483,7 +483,7 @@ fn sweeps_vary_nonlinear_settings_through_the_same_solver_dispatch() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("sweep case rebound_ratio = -1") && e.contains("rebound_ratio"),
+        e.contains("sweep axis rebound_ratio value = -1") && e.contains("positive finite ratio"),
         "{e}"
     );
 }

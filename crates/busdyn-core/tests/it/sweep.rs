@@ -113,14 +113,17 @@ fn bad_axes_and_threads_are_rejected_clearly() {
     assert!(e.contains("positive scale"), "{e}");
     assert!(
         Axis::parse("c_fa=abs:-5").is_ok(),
-        "absolute values are checked when the case is built"
+        "absolute values are checked when the sweep starts"
     );
     let spec = SweepSpec {
         axes: vec![Axis::parse("c_fa=abs:-5").unwrap()],
         ..paper_spec()
     };
     let e = run_sweep(&spec, 1, None).unwrap_err().to_string();
-    assert!(e.contains("c_fa_n_m = -5") && e.contains("positive"), "{e}");
+    assert!(
+        e.contains("sweep axis c_fa value = -5") && e.contains("positive"),
+        "{e}"
+    );
     let e = run_sweep(&paper_spec(), 0, None).unwrap_err().to_string();
     assert!(e.contains("threads") && e.contains("1 to 1024"), "{e}");
     let e = run_sweep(&paper_spec(), 30_000, None)
