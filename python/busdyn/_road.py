@@ -169,7 +169,7 @@ class Road:
         (``iri_m_km``; ``iri_left_m_km``, ``iri_right_m_km``, ``mri_m_km``, ``hri_m_km`` for two
         tracks), ``segments`` of ``segment_m`` m, the ISO 8608 fit (``gd_n0_m3``, ``waviness``,
         ``iso8608_class``, the class at w = 2), elevation statistics and notes. A non-uniform
-        profile is resampled at its mean spacing (noted).
+        profile is resampled at its median spacing (noted).
 
         >>> info = Road.default().info(segment_m=50.0)
         >>> round(info["iri_m_km"], 2), info["iso8608_class"], info["iso8608_class_w2"]
@@ -273,7 +273,7 @@ class Road:
 
     @property
     def spacing(self) -> float:
-        """Mean point spacing, m."""
+        """Point spacing, m: the grid's, or the median interval of a non-uniform profile."""
         return self._core.spacing
 
     @property

@@ -4,6 +4,15 @@
 
 use crate::error::{BusdynError, Result};
 
+/// Smallest step between neighbouring points of a road profile, m (1 µm): far below any
+/// profiler's sampling interval (texture lasers sample at 0.1 mm and coarser); a smaller step
+/// is a unit slip or corrupt data, which would surface later as an absurd sample rate.
+pub const MIN_PROFILE_SPACING_M: f64 = 1e-6;
+
+/// Largest sample interval of a uniformly sampled profile file (ERD), m (1 km): profilers
+/// sample at millimetres to decimetres.
+pub const MAX_PROFILE_SPACING_M: f64 = 1e3;
+
 /// Memory busdyn may allocate for one result, bytes: half of what this process can really get
 /// ([`memory_available`]), or 4 GiB where none of it can be read.
 pub fn memory_budget_bytes() -> u64 {

@@ -346,10 +346,10 @@ impl PyRoad {
         self.profile().length()
     }
 
-    /// Mean point spacing, m.
+    /// Point spacing, m (the median interval of a non-uniform profile).
     #[getter]
     fn spacing(&self) -> f64 {
-        self.profile().mean_spacing()
+        self.profile().spacing()
     }
 
     /// First and last distance, m.

@@ -25,3 +25,20 @@ pub use table::ColumnData;
 pub(crate) fn line_of(text: &str, byte: usize) -> usize {
     text[..byte.min(text.len())].matches('\n').count() + 1
 }
+
+/// Most characters of a file's header or line echoed in an error message: enough to see what
+/// the line holds, not a 100 000-column header copied into the message.
+pub const MAX_ECHO_CHARS: usize = 200;
+
+/// `text` as an error message quotes it: the first [`MAX_ECHO_CHARS`] characters, then
+/// `… (N more characters)` when it is longer.
+pub fn echo(text: &str) -> String {
+    match text.char_indices().nth(MAX_ECHO_CHARS) {
+        None => text.to_string(),
+        Some((i, _)) => format!(
+            "{}… ({} more characters)",
+            &text[..i],
+            text[i..].chars().count()
+        ),
+    }
+}

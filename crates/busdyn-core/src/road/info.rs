@@ -66,7 +66,7 @@ pub struct RoadInfo {
 
 impl RoadInfo {
     /// Summarise `profile`, with IRI per segment of `segment_m` (m) if given. A non-uniformly
-    /// spaced profile is first resampled at its mean spacing (noted); IRI needs a spacing of at
+    /// spaced profile is first resampled at its median spacing (noted); IRI needs a spacing of at
     /// most 0.3048 m and the ISO 8608 fit a record long enough for three one-third-octave
     /// bands — a figure that cannot be computed is `None` with a note. Errors for a bad
     /// segment length.
@@ -75,7 +75,7 @@ impl RoadInfo {
         let p = p.as_ref();
         let mut notes: Vec<String> = note.into_iter().collect();
         notes.extend(profile.suspect_units.map(|s| s.message()));
-        let dx = p.mean_spacing();
+        let dx = p.spacing();
         let iri = if dx <= IRI_MAX_SPACING_M {
             Some(ProfileIri::of(p, segment_m)?)
         } else {

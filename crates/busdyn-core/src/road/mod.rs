@@ -44,8 +44,8 @@ pub use iri::{
 pub use iso8608::{Iso8608, N0, RoadClass};
 pub use options::{Road, RoadOptions, Roughness, iso8608};
 pub use profile::{
-    MAX_ABS_DISTANCE_M, MAX_ABS_ELEVATION_M, MAX_POINTS, Profile, ProfileCursor,
-    UNIFORM_SPACING_TOLERANCE,
+    GAP_RULE_MIN_POINTS, MAX_ABS_DISTANCE_M, MAX_ABS_ELEVATION_M, MAX_GAP_RATIO, MAX_POINTS,
+    Profile, ProfileCursor, SpacingGap, UNIFORM_SPACING_TOLERANCE, median_step,
 };
 pub use profile_csv::{profile_from_csv_reader, profile_from_csv_str, profile_to_csv_string};
 pub use profile_file::{MAX_PROFILE_FILE_BYTES, ProfileFormat, profile_from_reader, write_profile};

@@ -1,4 +1,5 @@
 use crate::error::{BusdynError, Result};
+use crate::limits::MIN_PROFILE_SPACING_M;
 
 /// Largest |elevation| a profile may hold, m. Real road profiles stay within a few hundred
 /// metres of any datum; the limit keeps averages, slopes and PSDs far from overflow (an
@@ -94,9 +95,17 @@ impl Profile {
         b - a
     }
 
-    /// Mean point spacing, m.
+    /// Mean point spacing, m: the length over the number of intervals. Equal to the spacing
+    /// only on a uniform grid; for display use [`Profile::spacing`].
     pub fn mean_spacing(&self) -> f64 {
         self.length() / (self.distance_m.len() - 1) as f64
+    }
+
+    /// The point spacing, m: the constant spacing of a uniform grid, else the median interval
+    /// (what the profile is sampled at; a mean would mix in its coarsest steps).
+    pub fn spacing(&self) -> f64 {
+        self.uniform_spacing()
+            .unwrap_or_else(|| sig(median_step(&self.distance_m)))
     }
 
     /// Elevation at `x` by linear interpolation, or `None` outside the profile.
@@ -201,19 +210,21 @@ impl Profile {
     }
 
     /// This profile on a uniform grid, as IRI and the PSD need it: itself when uniformly
-    /// spaced, else resampled at its mean spacing by linear interpolation, with a note saying
+    /// spaced, else resampled at its median spacing by linear interpolation, with a note saying
     /// so (what `busdyn road info` prints).
     pub fn on_uniform_grid(&self) -> Result<(std::borrow::Cow<'_, Self>, Option<String>)> {
         if self.uniform_spacing().is_some() {
             return Ok((std::borrow::Cow::Borrowed(self), None));
         }
-        let dx = self.mean_spacing();
+        let dx = self.spacing();
         let p = self.resampled(dx)?;
         Ok((
             std::borrow::Cow::Owned(p),
             Some(format!(
-                "non-uniform spacing: resampled at the mean spacing {dx} m by linear \
-                 interpolation"
+                "non-uniform spacing (intervals {}): resampled at the median spacing {dx} m by \
+                 linear interpolation",
+                self.spacing_range_if_nonuniform()
+                    .map_or(String::new(), |[lo, hi]| format!("{lo} m to {hi} m"))
             )),
         ))
     }
@@ -297,6 +308,85 @@ pub const UNIFORM_SPACING_TOLERANCE: f64 = 1e-3;
 /// Most points a profile may have (10^8: 800 MB per track).
 pub const MAX_POINTS: usize = 100_000_000;
 
+/// A step between neighbouring points more than this many times the median spacing is a gap
+/// in the record (a missing stretch), not road: refused rather than bridged by a straight line.
+pub const MAX_GAP_RATIO: f64 = 10.0;
+
+/// Fewest points for the gap rule: a handful of points is a keypoint description (a ramp, a
+/// step) whose straight lines are meant, and its median says nothing about a sampling interval.
+pub const GAP_RULE_MIN_POINTS: usize = 10;
+
+/// Most intervals the median spacing is taken over; longer profiles use evenly strided
+/// intervals (the median of 2^20 of them is the spacing to well within the gap rule's 10×).
+const MEDIAN_SAMPLE: usize = 1 << 20;
+
+/// The median interval between neighbouring distances `x` (at least two), m.
+pub fn median_step(x: &[f64]) -> f64 {
+    let n = x.len() - 1;
+    let stride = n.div_ceil(MEDIAN_SAMPLE).max(1);
+    let mut steps: Vec<f64> = (0..n).step_by(stride).map(|i| x[i + 1] - x[i]).collect();
+    let m = steps.len() / 2;
+    let (_, &mut hi, _) = steps.select_nth_unstable_by(m, f64::total_cmp);
+    if steps.len() % 2 == 1 {
+        return hi;
+    }
+    let lo = steps[..m].iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    0.5 * (lo + hi)
+}
+
+/// A gap in a profile: a step over [`MAX_GAP_RATIO`] times the median spacing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpacingGap {
+    /// Index of the point after the gap (0-based).
+    pub index: usize,
+    /// Distance before the gap, m.
+    pub from_m: f64,
+    /// Distance after the gap, m.
+    pub to_m: f64,
+    /// Median point spacing of the profile, m.
+    pub median_spacing_m: f64,
+}
+
+impl SpacingGap {
+    /// The first gap in the strictly increasing distances `x`, if any (profiles of fewer than
+    /// [`GAP_RULE_MIN_POINTS`] points have none).
+    pub fn find(x: &[f64]) -> Option<Self> {
+        if x.len() < GAP_RULE_MIN_POINTS {
+            return None;
+        }
+        let median = median_step(x);
+        let i = x
+            .windows(2)
+            .position(|w| w[1] - w[0] > MAX_GAP_RATIO * median)?;
+        Some(Self {
+            index: i + 1,
+            from_m: x[i],
+            to_m: x[i + 1],
+            median_spacing_m: median,
+        })
+    }
+
+    /// What is wrong and the way round, for an error at the gap.
+    pub fn message(&self) -> String {
+        format!(
+            "a gap of {} m between distances {} m and {} m, more than {MAX_GAP_RATIO} times the \
+             median spacing {} m; a missing stretch is not bridged with a straight line: split \
+             the profile at the gap into two, or resample it onto a uniform grid first if a \
+             straight line across is what you mean",
+            sig(self.to_m - self.from_m),
+            sig(self.from_m),
+            sig(self.to_m),
+            sig(self.median_spacing_m)
+        )
+    }
+}
+
+/// `v` to 9 significant digits, for messages (differences of distances carry rounding:
+/// 0.049999999999997 m is a 0.05 m spacing).
+fn sig(v: f64) -> f64 {
+    format!("{v:.8e}").parse().unwrap_or(v)
+}
+
 fn check_axis(x: &[f64], z: &[f64], source: &str) -> Result<()> {
     if x.len() != z.len() {
         return Err(BusdynError::invalid(
@@ -348,6 +438,25 @@ fn check_axis(x: &[f64], z: &[f64], source: &str) -> Result<()> {
                 "strictly increasing distances",
             ));
         }
+        if i > 0 && xi - x[i - 1] < MIN_PROFILE_SPACING_M {
+            return Err(BusdynError::invalid(
+                format!("road profile {source}, step to point {i} (m)"),
+                format!("{:e}", xi - x[i - 1]),
+                format!(
+                    "steps of at least {MIN_PROFILE_SPACING_M:e} m between neighbouring points \
+                     (distances {} m and {xi} m; a profiler samples at millimetres to \
+                     decimetres: check the distance unit)",
+                    x[i - 1]
+                ),
+            ));
+        }
+    }
+    if let Some(g) = SpacingGap::find(x) {
+        return Err(BusdynError::invalid(
+            format!("road profile {source}, distance of point {} (m)", g.index),
+            sig(g.to_m),
+            g.message(),
+        ));
     }
     Ok(())
 }

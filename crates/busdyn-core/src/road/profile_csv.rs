@@ -36,13 +36,21 @@ pub fn profile_from_csv_reader<R: Read>(reader: R, source: &str) -> Result<Profi
             format!(
                 "bad header: {} column(s) `{}`; expected `distance_m,elevation_m` or `distance_m,elevation_m,elevation_right_m`",
                 names.len(),
-                names.join(",")
+                crate::io::echo(&names.join(","))
             ),
         ));
     }
     let ncol = names.len();
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); ncol];
+    // (row, line) wherever a row does not follow its predecessor's line (comments, blank
+    // lines): few entries, yet every row's line can be told for an error found at the end.
+    let mut jumps: Vec<(usize, usize)> = Vec::new();
+    let mut last_line = 0;
     while let Some(line) = table.next_row(source)? {
+        if line != last_line + 1 {
+            jumps.push((cols[0].len(), line));
+        }
+        last_line = line;
         if table.cells() != ncol {
             return Err(BusdynError::file(
                 source,
@@ -84,6 +92,14 @@ pub fn profile_from_csv_reader<R: Read>(reader: R, source: &str) -> Result<Profi
                 "{} data row(s); a profile needs at least two points",
                 cols[0].len()
             ),
+        ));
+    }
+    if let Some(g) = crate::road::SpacingGap::find(&cols[0]) {
+        let (row, line) = jumps[jumps.partition_point(|&(r, _)| r <= g.index) - 1];
+        return Err(BusdynError::file(
+            source,
+            line + (g.index - row),
+            g.message(),
         ));
     }
     let mut it = cols.into_iter();

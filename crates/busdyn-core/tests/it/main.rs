@@ -28,6 +28,7 @@ mod road_datum;
 mod road_en13036;
 mod road_erd;
 mod road_filters;
+mod road_gaps;
 mod road_iri;
 mod road_options;
 mod road_psd;

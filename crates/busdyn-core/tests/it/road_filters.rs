@@ -435,7 +435,7 @@ fn profiles_are_put_on_a_uniform_grid_with_a_note() {
     }
     assert!(
         note.unwrap()
-            .contains("resampled at the mean spacing 0.2 m")
+            .contains("resampled at the median spacing 0.2 m")
     );
 }
 
