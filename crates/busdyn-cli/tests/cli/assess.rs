@@ -358,3 +358,39 @@ fn worked_example_by_hand_through_the_command() {
     assert!(a["cases"][0]["self_effect"].is_null());
     assert!(o.contains("self-effect on the buses: not known"), "{o}");
 }
+
+#[test]
+fn a_case_with_loads_and_scale_is_refused_at_its_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, line) = edited(
+        dir.path(),
+        "both.toml",
+        "scale = { damping = 0.5 }",
+        "scale = { damping = 0.5 }\nloads = { dlc_front = 0.07, dlc_rear = 0.09 }",
+    );
+    // The error points at the case's `[[cases]]` line.
+    let o = busdyn(&["assess", s(&p)]);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    let case_line = (1..=line)
+        .rev()
+        .find(|&l| {
+            std::fs::read_to_string(&p)
+                .unwrap()
+                .lines()
+                .nth(l - 1)
+                .unwrap()
+                == "[[cases]]"
+        })
+        .unwrap();
+    assert!(
+        e.starts_with(&format!(
+            "error: {}:{case_line}: case \"worn dampers\"",
+            s(&p)
+        )),
+        "line {case_line}: {e}"
+    );
+    for n in ["both `loads` and `scale`", "keep `loads`", "drop `loads`"] {
+        assert!(e.contains(n), "{n}: {e}");
+    }
+}

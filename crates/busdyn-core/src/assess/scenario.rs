@@ -63,7 +63,7 @@ pub struct Scenario {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub(super) struct Origin {
     /// File name used in messages (`scenario` for one built in code).
-    source: Option<String>,
+    pub(super) source: Option<String>,
     /// Lines of the keys.
     lines: KeyLines,
 }

@@ -353,6 +353,7 @@ impl Scenario {
                 }
             }
             if let Some(l) = &c.loads {
+                self.check_loads_alone(i)?;
                 for (k, v) in [
                     ("loads.dlc_front", l.dlc_front),
                     ("loads.dlc_rear", l.dlc_rear),
@@ -378,5 +379,36 @@ impl Scenario {
             }
         }
         Ok(())
+    }
+
+    /// A case with given `loads` is not simulated: `scale` or `set` beside it would change
+    /// nothing but the static loads, so the pair is refused at the case's line, saying which
+    /// to keep.
+    fn check_loads_alone(&self, i: usize) -> Result<()> {
+        let c = &self.cases[i];
+        let other = match (c.scale.is_empty(), c.set.is_empty()) {
+            (false, _) => "scale",
+            (true, false) => "set",
+            (true, true) => return Ok(()),
+        };
+        let why = format!(
+            "given loads are not simulated, so `{other}` would change nothing but the static \
+             loads; keep `loads` for measured or published load statistics \
+             (static_front_kn/static_rear_kn in it give other static loads), or keep `{other}` \
+             and drop `loads` to simulate the changed bus"
+        );
+        let name = format!("cases[{i}]");
+        if self.origin.source.is_none() {
+            return Err(crate::BusdynError::invalid(
+                format!("{name} (\"{}\")", c.name),
+                format!("loads and {other}"),
+                format!("either `loads` or `{other}`: {why}"),
+            ));
+        }
+        Err(crate::BusdynError::file(
+            self.source(),
+            self.line_of(&name),
+            format!("case \"{}\" has both `loads` and `{other}`: {why}", c.name),
+        ))
     }
 }

@@ -1583,3 +1583,44 @@ fn the_simulated_roads_iri_is_given_computed_or_warned_about() {
     assert!(note(&a).contains("IRI 3.000 m/km"), "{}", note(&a));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn given_loads_beside_scale_or_set_are_refused_at_the_case_saying_which_to_keep() {
+    for (edit, other) in [
+        (
+            "name = \"B worn dampers\"\nscale = { damping = 0.5 }",
+            "scale",
+        ),
+        ("name = \"B worn dampers\"\nset = { b_fa = 5000.0 }", "set"),
+    ] {
+        let msg = err(&[("name = \"B worn dampers\"", edit)]);
+        // The second case's table starts at its `[[cases]]` header.
+        let text = WORKED.replacen("name = \"B worn dampers\"", edit, 1);
+        let header = text
+            .lines()
+            .position(|l| l.contains("B worn dampers"))
+            .unwrap();
+        let line = header; // 1-based line of the `[[cases]]` line just above
+        assert!(
+            msg.starts_with(&format!("worked.toml:{line}: case \"B worn dampers\"")),
+            "{msg} should point at line {line}"
+        );
+        for part in [
+            format!("both `loads` and `{other}`"),
+            "keep `loads`".to_string(),
+            format!("keep `{other}` and drop `loads`"),
+        ] {
+            assert!(msg.contains(&part), "`{part}` missing in: {msg}");
+        }
+    }
+    // Built in code or from a Python dict (no file): the case is named instead.
+    let mut s = worked(&[]).unwrap();
+    s.cases[0].scale.insert("stiffness".into(), 2.0);
+    let json = serde_json::to_string(&s).unwrap();
+    let s: Scenario = serde_json::from_str(&json).unwrap();
+    let e = s.validate().unwrap_err().to_string();
+    assert!(
+        e.contains("cases[0] (\"A good\")") && e.contains("loads and scale"),
+        "{e}"
+    );
+}
