@@ -164,6 +164,33 @@ pub fn int_in(obj: &Bound<'_, PyAny>, name: &str, min: i64, max: i64) -> PyResul
     }
 }
 
+/// A Python number as an `f64` for the value called `name`, or a `ParameterError` naming it:
+/// strings and `True`/`False` are refused (a bool is an int to Python, so `c_fa=True` would
+/// otherwise be read as 1 N/m).
+pub fn float_of(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
+    if obj.is_instance_of::<PyString>() {
+        return Err(invalid(name, repr_of(obj), "a number, not a string"));
+    }
+    if obj.is_instance_of::<PyBool>() || is_numpy_bool(obj)? {
+        return Err(invalid(
+            name,
+            repr_of(obj),
+            "a number, not a bool (True/False would be read as 1/0)",
+        ));
+    }
+    obj.extract::<f64>()
+        .map_err(|_| invalid(name, repr_of(obj), "a number"))
+}
+
+/// Whether `obj` is a numpy bool scalar (`numpy.bool_`); numpy is only looked up if imported.
+fn is_numpy_bool(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
+    let modules = obj.py().import("sys")?.getattr("modules")?;
+    match modules.get_item("numpy") {
+        Ok(np) => obj.is_instance(&np.getattr("bool_")?),
+        Err(_) => Ok(false),
+    }
+}
+
 /// Run `work` on a worker thread with the GIL released while the calling thread watches for
 /// Ctrl-C. On a signal, `on_interrupt` is called (it tells the core to stop at its next check)
 /// and the worker is waited for. Returns the worker's value and the signal's exception
@@ -285,6 +312,7 @@ pub fn repr_of(obj: &Bound<'_, PyAny>) -> String {
 /// names the argument. The data are copied, so the caller may release the GIL while using them
 /// without racing Python code that mutates the array.
 pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    refuse_masked(obj, what)?;
     let fast = obj.cast::<PyArray1<f64>>().ok().filter(|a| a.is_aligned());
     let v = if let Some(a) = fast {
         // Fast path: already aligned float64 in native byte order (any strides).
@@ -320,6 +348,24 @@ pub fn vec_f64(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
         ));
     }
     Ok(v)
+}
+
+/// Refuse a numpy masked array: its data would be read as if nothing were masked (the masked
+/// entries hold arbitrary values). numpy.ma is only looked up if it has been imported at all.
+fn refuse_masked(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<()> {
+    let py = obj.py();
+    let modules = py.import("sys")?.getattr("modules")?;
+    let Ok(ma) = modules.get_item("numpy.ma") else {
+        return Ok(());
+    };
+    if obj.is_instance(&ma.getattr("MaskedArray")?)? {
+        return Err(invalid(
+            what,
+            "a masked array",
+            "a plain array: fill or compress it first (a.filled(value) or a.compressed())",
+        ));
+    }
+    Ok(())
 }
 
 /// Copying an array into the engine's memory without aborting when the process cannot hold

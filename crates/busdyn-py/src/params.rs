@@ -7,7 +7,7 @@ use busdyn_core::BusParams;
 use busdyn_core::params::{PARAMS, PRESETS, param_info, param_names};
 use pyo3::exceptions::{PyAttributeError, PyKeyError, PyTypeError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::PyDict;
 
 use crate::convert::{CoreResult, invalid, repr_of};
 
@@ -25,16 +25,7 @@ pub struct PyParams {
 
 /// A Python number as a parameter value, or a `BusdynError` naming the parameter.
 fn value_of(name: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
-    if value.is_instance_of::<PyString>() {
-        return Err(invalid(
-            &format!("parameter {name}"),
-            repr_of(value),
-            "a number, not a string",
-        ));
-    }
-    value
-        .extract::<f64>()
-        .map_err(|_| invalid(&format!("parameter {name}"), repr_of(value), "a number"))
+    crate::convert::float_of(value, &format!("parameter {name}"))
 }
 
 /// The core's error for an unknown parameter name (it lists the known names).

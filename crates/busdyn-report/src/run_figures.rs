@@ -59,11 +59,30 @@ impl Spectra {
                 .map(|&k| if v[k] > 0.0 { v[k] } else { f64::NAN })
                 .collect()
         };
-        Ok(Self {
+        let s = Self {
             freq_hz: keep.iter().map(|&k| driver.freq_hz[k]).collect(),
             driver: pick(&driver.density),
             load: [pick(&front.density), pick(&rear.density)],
-        })
+        };
+        let empty = [
+            ("driver's acceleration", &s.driver),
+            ("front axle's dynamic load", &s.load[0]),
+            ("rear axle's dynamic load", &s.load[1]),
+        ]
+        .into_iter()
+        .find(|(_, v)| v.iter().all(|x| x.is_nan()));
+        if let Some((what, _)) = empty {
+            return Err(busdyn_core::BusdynError::signal(
+                "run figures",
+                format!(
+                    "the {what} has no power at any frequency up to {PSD_MAX_HZ} Hz (the road \
+                     under the wheels is a straight line, so nothing excites the bus) and its \
+                     PSD cannot be drawn on log axes; give a road with roughness (a measured \
+                     profile, --class, or the default road) or a bump on it (--bump-height)"
+                ),
+            ));
+        }
+        Ok(s)
     }
 }
 

@@ -136,3 +136,40 @@ fn report_refuses_bad_options_naming_them() {
         "preset = \"ik301\"\n"
     );
 }
+
+#[test]
+fn a_report_on_a_straight_road_explains_why_before_writing_anything() {
+    // Issue 27: a flat two-point road failed with an internal plot error.
+    let dir = tempfile::tempdir().unwrap();
+    let road = dir.path().join("flat.csv");
+    std::fs::write(&road, "distance_m,elevation_m\n0,0\n1000,0\n").unwrap();
+    let out = dir.path().join("report.html");
+    let o = busdyn(&[
+        "report",
+        "--road",
+        road.to_str().unwrap(),
+        "--steps",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let e = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("no power at any frequency") && e.contains("straight line"),
+        "{e}"
+    );
+    assert!(!e.contains("panel") && !e.contains("NaN"), "{e}");
+    assert!(!out.exists(), "nothing is written");
+    // The run figures of `simulate --plot` say the same.
+    let plots = dir.path().join("plots");
+    let o = busdyn(&[
+        "simulate",
+        "--road",
+        road.to_str().unwrap(),
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("straight line"));
+}

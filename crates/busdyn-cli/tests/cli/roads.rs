@@ -864,3 +864,76 @@ fn a_measured_profile_on_an_absolute_datum_gives_the_figures_of_its_roughness() 
     }
     assert_eq!(m["warnings"], reference["warnings"]);
 }
+
+#[test]
+fn a_profile_with_a_gap_is_refused_at_its_line_not_bridged() {
+    // Issue 27: 1000 points at 0.05 m, a 100 m gap, 200 more: "spacing 0.0833 m" and a
+    // straight line across.
+    let d = tempfile::tempdir().unwrap();
+    let path = d.path().join("gap.csv");
+    let mut text = String::from("distance_m,elevation_m\n");
+    for i in 0..1000 {
+        text.push_str(&format!("{},0.001\n", i as f64 * 0.05));
+    }
+    for i in 0..200 {
+        text.push_str(&format!("{},0.002\n", 149.95 + i as f64 * 0.05));
+    }
+    std::fs::write(&path, &text).unwrap();
+    // Header line 1, point k on line k + 2: the first after the gap (k = 1000) on line 1002.
+    for cmd in [
+        vec!["road", "info", s(&path)],
+        vec!["simulate", "--road", s(&path)],
+    ] {
+        assert_fails(
+            &cmd,
+            &[
+                &format!("{}:1002:", s(&path)),
+                "a gap of 100 m between distances 49.95 m and 149.95 m",
+                "median spacing 0.05 m",
+                "split the profile",
+            ],
+        );
+    }
+}
+
+#[test]
+fn echoed_headers_are_capped_and_erd_titles_may_be_latin_1() {
+    let d = tempfile::tempdir().unwrap();
+    // A 100 000-column header: the message quotes 200 characters and counts the rest.
+    let wide = d.path().join("wide.csv");
+    let header: Vec<String> = (0..100_000).map(|i| format!("c{i}")).collect();
+    let header = header.join(",");
+    std::fs::write(&wide, format!("{header}\n")).unwrap();
+    let o = busdyn(&["road", "info", s(&wide)]);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    let more = header.chars().count() - 200;
+    assert!(e.contains(&format!("… ({more} more characters)")), "{e}");
+    assert!(e.len() < 1000, "{} bytes", e.len());
+    // One Latin-1 byte (0xE9, é) in TITLE is text; the title reads back lossily.
+    let erd = d.path().join("latin1.erd");
+    let mut bytes = b"ERDFILEV2.00\n      1,   20,     -1,      1,      5,       0.0250,     -1,\n\
+        TITLE   Route nationale, chauss"
+        .to_vec();
+    bytes.push(0xE9);
+    bytes.extend_from_slice(b"e\nUNITSNAMmm\nXUNITS  m\nEND\n");
+    for i in 0..20 {
+        bytes.extend_from_slice(format!(" {}\n", i % 3).as_bytes());
+    }
+    std::fs::write(&erd, &bytes).unwrap();
+    let out = ok(&["road", "info", s(&erd)]);
+    assert!(out.contains("chauss\u{fffd}e"), "{out}");
+    // Binary bytes in the header are still refused.
+    let mut bin = bytes.clone();
+    let at = bin.iter().position(|&b| b == 0xE9).unwrap();
+    bin.splice(at..at, [0u8, 0x01]);
+    std::fs::write(&erd, &bin).unwrap();
+    assert_fails(&["road", "info", s(&erd)], &[":3:", "binary ERD data"]);
+    // A non-physical sample interval is refused at line 2 with the allowed range.
+    let tiny = String::from_utf8_lossy(&bytes).replace("0.0250", "1e-300");
+    std::fs::write(&erd, tiny).unwrap();
+    assert_fails(
+        &["road", "info", s(&erd)],
+        &[":2:", "sample interval 1e-300 m", "1e-6 m to 1e3 m"],
+    );
+}

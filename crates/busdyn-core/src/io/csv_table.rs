@@ -63,7 +63,7 @@ pub(crate) fn read_table<R: Read>(reader: R, source: &str, expected: &str) -> Re
             t.header_line,
             format!(
                 "missing header: found numbers `{}`; the first line must name the columns, {expected}",
-                crate::error::short_value(&t.names.join(","))
+                crate::io::echo(&t.names.join(","))
             ),
         ));
     }

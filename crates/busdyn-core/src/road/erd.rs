@@ -30,6 +30,7 @@ use std::io::{BufRead, Read};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{BusdynError, Result};
+use crate::limits::{MAX_PROFILE_SPACING_M, MIN_PROFILE_SPACING_M};
 use crate::road::{MAX_ABS_DISTANCE_M, MAX_POINTS, Profile};
 
 /// Storage fields 3, 4, 5 and 7 of line 2 in the text layout busdyn reads and writes.
@@ -180,9 +181,11 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
         source,
         line: 0,
         buf: Vec::new(),
+        in_header: false,
     };
     let err = |line: usize, msg: String| BusdynError::file(source, line, msg);
     let (nchan, npts, dx) = read_layout(&mut lines)?;
+    lines.in_header = true;
     let Header {
         title,
         units,
@@ -190,7 +193,21 @@ pub fn read_erd<R: BufRead>(mut reader: R, source: &str) -> Result<ErdFile> {
         x_unit,
         x_start,
     } = read_header(&mut lines, nchan)?;
+    lines.in_header = false;
     let spacing_m = dx * x_unit.metres();
+    let (lo, hi) = (MIN_PROFILE_SPACING_M, MAX_PROFILE_SPACING_M);
+    if !(lo..=hi).contains(&spacing_m) {
+        return Err(err(
+            2,
+            format!(
+                "sample interval {} {} (field 6) is {spacing_m:e} m; expected {lo:e} m to \
+                 {hi:e} m (a road profiler samples at millimetres to decimetres: check the \
+                 XUNITS line and field 6)",
+                crate::error::short_value(&dx.to_string()),
+                x_unit.name()
+            ),
+        ));
+    }
     let start_m = x_start * x_unit.metres();
     let span = start_m.abs() + (npts - 1) as f64 * spacing_m;
     if span > MAX_ABS_DISTANCE_M {
@@ -244,7 +261,10 @@ fn read_layout<R: BufRead>(lines: &mut Lines<'_, R>) -> Result<(usize, usize, f6
     if !first.starts_with("ERDFILEV") {
         return Err(err(
             1,
-            format!("not an ERD file: first line `{first}`; expected `ERDFILEV2.00`"),
+            format!(
+                "not an ERD file: first line `{}`; expected `ERDFILEV2.00`",
+                crate::io::echo(first)
+            ),
         ));
     }
     let Some(layout) = lines.next()? else {
@@ -266,7 +286,7 @@ fn read_layout<R: BufRead>(lines: &mut Lines<'_, R>) -> Result<(usize, usize, f6
                 "layout line has {} fields `{}`; expected 7 comma-separated numbers \
                  `NCHAN, NPTS, -1, 1, 5, DX, -1,`",
                 fields.len(),
-                layout.trim()
+                crate::io::echo(layout.trim())
             ),
         ));
     }
@@ -274,7 +294,11 @@ fn read_layout<R: BufRead>(lines: &mut Lines<'_, R>) -> Result<(usize, usize, f6
         fields[i].parse::<i64>().map_err(|_| {
             err(
                 2,
-                format!("layout field {}: `{}` is not an integer", i + 1, fields[i]),
+                format!(
+                    "layout field {}: `{}` is not an integer",
+                    i + 1,
+                    crate::io::echo(fields[i])
+                ),
             )
         })
     };
@@ -336,7 +360,8 @@ fn read_header<R: BufRead>(lines: &mut Lines<'_, R>, nchan: usize) -> Result<Hea
             err(
                 line,
                 format!(
-                    "unknown unit `{s}` for {what}; expected {}",
+                    "unknown unit `{}` for {what}; expected {}",
+                    crate::io::echo(s),
                     LengthUnit::ACCEPTED
                 ),
             )
@@ -369,7 +394,7 @@ fn read_header<R: BufRead>(lines: &mut Lines<'_, R>, nchan: usize) -> Result<Hea
                         format!(
                             "UNITSNAM names {} unit(s) `{}`; expected one per channel ({nchan})",
                             u.len(),
-                            rest.trim()
+                            crate::io::echo(rest.trim())
                         ),
                     ));
                 }
@@ -570,12 +595,15 @@ pub fn profile_to_erd_string(p: &Profile, title: &str) -> Result<String> {
     Ok(s)
 }
 
-/// Line reader that counts lines, strips CR and refuses invalid UTF-8 with the line number.
+/// Line reader that counts lines, strips CR and refuses invalid UTF-8 with the line number,
+/// except in the keyword lines of the header (`in_header`), whose free text (a `TITLE` in
+/// Latin-1) is decoded lossily as long as it holds no control bytes (binary data does).
 struct Lines<'a, R: BufRead> {
     reader: &'a mut R,
     source: &'a str,
     line: usize,
     buf: Vec<u8>,
+    in_header: bool,
 }
 
 impl<R: BufRead> Lines<'_, R> {
@@ -605,8 +633,12 @@ impl<R: BufRead> Lines<'_, R> {
         while matches!(self.buf.last(), Some(b'\n' | b'\r')) {
             self.buf.pop();
         }
+        let text_bytes = || self.buf.iter().all(|&b| b >= 0x20 || b == b'\t');
         match std::str::from_utf8(&self.buf) {
             Ok(s) => Ok(Some(s.to_string())),
+            Err(_) if self.in_header && text_bytes() => {
+                Ok(Some(String::from_utf8_lossy(&self.buf).into_owned()))
+            }
             Err(_) => Err(BusdynError::file(
                 self.source,
                 self.line,

@@ -52,7 +52,7 @@ fn detect(head: &[u8], source: &str, ext_erd: bool) -> Result<ProfileFormat> {
             1,
             format!(
                 "named .erd but not an ERD file: first line `{}`; expected `ERDFILEV2.00`",
-                first.trim_end()
+                crate::io::echo(first.trim_end())
             ),
         ));
     }

@@ -49,3 +49,27 @@ fn a_line_just_under_the_cap_is_read() {
     assert_eq!(p.distance_m, vec![0.0, 1.0]);
     assert_eq!(p.elevation_m, vec![0.0, 0.5]);
 }
+
+#[test]
+fn echoed_text_is_cut_to_200_characters_with_the_rest_counted() {
+    use busdyn_core::io::{MAX_ECHO_CHARS, echo};
+    assert_eq!(MAX_ECHO_CHARS, 200);
+    assert_eq!(echo("a,b,c"), "a,b,c");
+    let exact = "x".repeat(200);
+    assert_eq!(echo(&exact), exact);
+    // Multi-byte characters are counted as characters, never split.
+    let long = "é".repeat(250);
+    let e = echo(&long);
+    assert_eq!(e, format!("{}… (50 more characters)", "é".repeat(200)));
+    // A 100 000-column CSV header: the message stays short.
+    let header: Vec<String> = (0..100_000).map(|i| format!("c{i}")).collect();
+    let text = format!("{}\n", header.join(","));
+    let e = profile_from_csv_reader(text.as_bytes(), "wide.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.len() < 600 && e.contains("more characters)"),
+        "{} bytes",
+        e.len()
+    );
+}

@@ -204,7 +204,7 @@ fn malformed_erd_is_refused_with_file_line_and_expectation() {
         (
             ltpp(2, ok_rows).replace("0.0250", "1e300"),
             "p.erd:2:",
-            "limited to",
+            "is 1e300 m; expected 1e-6 m to 1e3 m",
         ),
     ];
     for (text, place, what) in cases {
@@ -297,4 +297,53 @@ fn files_are_read_by_content_from_regular_files_and_pipes_only() {
         assert_eq!(p.len(), 3);
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn latin_1_header_text_is_read_lossily_and_binary_bytes_are_still_refused() {
+    let text = ltpp(2, " 1 2 3\n 4 5 6\n");
+    let mut bytes = text.replace("Run 1", "Run 1, chauss\u{1}e").into_bytes();
+    let at = bytes.iter().position(|&b| b == 1).unwrap();
+    bytes[at] = 0xE9; // Latin-1 é: invalid UTF-8, but text
+    let erd = busdyn_core::road::read_erd(&bytes[..], "latin1.erd").unwrap();
+    assert!(erd.title.as_deref().unwrap().ends_with("chauss\u{fffd}e"));
+    bytes[at + 1] = 0; // a NUL beside it: binary
+    let e = busdyn_core::road::read_erd(&bytes[..], "bin.erd")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("bin.erd:3:") && e.contains("binary ERD"),
+        "{e}"
+    );
+    // Invalid UTF-8 among the numbers stays refused.
+    let mut bytes = text.into_bytes();
+    let n = bytes.len();
+    bytes[n - 2] = 0xE9;
+    let e = busdyn_core::road::read_erd(&bytes[..], "v.erd")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("binary ERD"), "{e}");
+}
+
+#[test]
+fn non_physical_spacings_are_refused_with_the_allowed_range() {
+    for (dx, unit, shown) in [
+        ("1e-300", "m", "1e-300 m"),
+        ("5000", "m", "5000 m"),
+        ("1e-5", "mm", "1e-8 m"),
+    ] {
+        let text = ltpp(2, " 1 2 3\n 4 5 6\n")
+            .replace("0.0250", dx)
+            .replace("XUNITS  m", &format!("XUNITS  {unit}"));
+        let e = erd_from_str(&text, "dx.erd").unwrap_err().to_string();
+        assert!(
+            e.starts_with("dx.erd:2:") && e.contains(shown) && e.contains("1e-6 m to 1e3 m"),
+            "{dx} {unit}: {e}"
+        );
+    }
+    // The generic constructor: a step below 1 um between any two points.
+    let e = Profile::new(vec![0.0, 1.0, 1.0 + 1e-9], vec![0.0; 3], "arrays")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("step to point 2") && e.contains("1e-6 m"), "{e}");
 }
