@@ -42,9 +42,9 @@ def test_a_bool_is_no_parameter_value(flag: bool) -> None:
     assert p == busdyn.Params()
     # numpy's bool scalar is no number either; its ints and floats are.
     with pytest.raises(busdyn.BusdynError, match="not a bool"):
-        busdyn.Params(c_fa=np.bool_(flag))
+        busdyn.Params(c_fa=np.bool_(flag))  # type: ignore[arg-type]
     assert busdyn.Params(c_fa=np.float64(4e5)).c_fa == 4e5
-    assert busdyn.Params(c_fa=np.int64(400000)).c_fa == 4e5
+    assert busdyn.Params(c_fa=np.int64(400000)).c_fa == 4e5  # type: ignore[arg-type]
 
 
 def test_masked_arrays_are_refused_not_read_unmasked() -> None:
