@@ -78,14 +78,14 @@ def test_replicates_through_dask_equal_the_local_replicates(client: Any) -> None
 
 
 def test_a_failed_chunk_names_its_cases_and_the_case(client: Any) -> None:
-    # A negative absolute stiffness is a valid axis value that the parameter check refuses,
-    # in the chunk that holds it.
+    # A seat 100 m ahead of the CG is a valid axis value that the vehicle check refuses (it
+    # must lie within the wheelbase), in the chunk that holds it.
     with pytest.raises(busdyn.SweepChunkError) as e:
-        busdyn.sweep("c_fa=abs:400000,-1", duration=DURATION, client=client, chunk_size=1)
+        busdyn.sweep("d=abs:0,100", duration=DURATION, client=client, chunk_size=1)
     assert e.value.cases == (1, 2)
     assert "cases 1..1" in str(e.value)
     assert isinstance(e.value.cause, busdyn.SweepCaseError)
-    assert "c_fa" in str(e.value.cause) and "-1" in str(e.value.cause)
+    assert "d_m = 100" in str(e.value.cause) and "wheelbase" in str(e.value.cause)
 
 
 def test_a_killed_worker_does_not_change_the_result(client: Any, local: dict[str, Any]) -> None:

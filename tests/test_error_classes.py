@@ -79,9 +79,13 @@ def test_road_too_short_signal_numerical_and_sweep_case_errors() -> None:
     with pytest.raises(busdyn.SignalError) as serr:
         busdyn.comfort(np.ones(100), 1000.0)
     assert "comfort" in serr.value.what
-    with pytest.raises(busdyn.SweepCaseError) as cerr:
+    # A value outside the parameter file's range is the axis's error, before any case runs;
+    # a seat behind the front axle (d > a) is a case's error (it needs the whole vehicle).
+    with pytest.raises(busdyn.ParameterError, match="sweep axis c_fa value = -5"):
         busdyn.sweep("c_fa=abs:-5")
-    assert cerr.value.case == "c_fa_n_m = -5"
+    with pytest.raises(busdyn.SweepCaseError) as cerr:
+        busdyn.sweep("d=abs:100")
+    assert cerr.value.case == "d_m = 100"
     assert isinstance(cerr.value.cause, busdyn.ParameterError)
 
 
