@@ -41,7 +41,7 @@ fn nominal(c: &mut Criterion) {
             ..RunConfig::default()
         };
         g.bench_function(format!("simulate_{kind}"), |b| {
-            b.iter(|| black_box(&v).simulate(road, &run).unwrap())
+            b.iter(|| simulate(black_box(&v), road, &run).unwrap())
         });
     }
     let p = BusParams::ik301();
@@ -57,8 +57,9 @@ fn nominal(c: &mut Criterion) {
             black_box(acc)
         })
     });
+    let bus = Vehicle::linear(p);
     g.bench_function("linear_simulate_exact_with_energy_meter", |b| {
-        b.iter(|| simulate(black_box(&p), road, &RunConfig::default()).unwrap())
+        b.iter(|| simulate(black_box(&bus), road, &RunConfig::default()).unwrap())
     });
     g.finish();
 
@@ -81,7 +82,7 @@ fn nominal(c: &mut Criterion) {
     };
     let mut g = c.benchmark_group("nonlinear_pothole_run");
     g.bench_function("simulate_dopri5", |b| {
-        b.iter(|| black_box(&v).simulate(&profile, &run).unwrap())
+        b.iter(|| simulate(black_box(&v), &profile, &run).unwrap())
     });
     g.finish();
 }

@@ -5,7 +5,7 @@ use std::hint::black_box;
 
 use busdyn_core::model::{Model, State};
 use busdyn_core::solver::{FohDiscretisation, SolverConfig, SolverKind};
-use busdyn_core::{BusParams, RunConfig, road, simulate};
+use busdyn_core::{BusParams, RunConfig, Vehicle, road, simulate};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
@@ -13,6 +13,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 
 fn nominal_runs(c: &mut Criterion) {
     let p = BusParams::ik301();
+    let bus = Vehicle::linear(p);
     let road = road::default_road();
     let mut g = c.benchmark_group("nominal_run");
     for kind in [SolverKind::Exact, SolverKind::Rk4, SolverKind::Dopri5] {
@@ -22,7 +23,7 @@ fn nominal_runs(c: &mut Criterion) {
         };
         // The whole `simulate`: validation, input sampling, integration, every output column.
         g.bench_function(format!("simulate_{kind}"), |b| {
-            b.iter(|| simulate(black_box(&p), road, &run).unwrap())
+            b.iter(|| simulate(black_box(&bus), road, &run).unwrap())
         });
     }
     let model = Model::new(&p).unwrap();

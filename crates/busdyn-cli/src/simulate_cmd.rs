@@ -3,13 +3,13 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use busdyn_core::Result;
 use busdyn_core::io::{self, csv_out, write_err};
 use busdyn_core::metrics::psd::{WelchConfig, welch};
 use busdyn_core::metrics::stats::SignalStats;
 use busdyn_core::run::NonlinearSummary;
 use busdyn_core::run::Simulation;
 use busdyn_core::run_metrics::RunMetrics;
+use busdyn_core::{Result, simulate};
 use clap::Args;
 
 use crate::args::{ParamsArgs, RoadArgs, RunArgs};
@@ -63,7 +63,7 @@ pub fn run(a: &SimulateArgs, out: &mut Out) -> Result<()> {
     let vehicle = a.params.vehicle()?;
     let road = a.road.build()?;
     let cfg = a.run.config()?;
-    let sim = vehicle.simulate(&road.profile, &cfg)?;
+    let sim = simulate(&vehicle, &road.profile, &cfg)?;
     let nonlinear = NonlinearSummary::of(&sim);
     if a.print_params {
         writeln!(out, "# effective parameters")?;

@@ -246,7 +246,7 @@ pub fn run(a: &ValidateArgs, out: &mut Out) -> Result<()> {
     let params = a.params.load()?;
     let road = a.road.build()?;
     let cfg = a.run.config()?;
-    let sim = simulate(&params, &road.profile, &cfg)?;
+    let sim = simulate(&params.into(), &road.profile, &cfg)?;
     let report = ValidationReport::of(&road.describe(), &sim, &records)?;
     if let Some(path) = &a.json {
         io::write_file(path, |w| {

@@ -21,13 +21,13 @@
 //! 2. `io`: file plumbing (bounded reads, atomic writes, keyed TOML/JSON, CSV tables).
 //! 3. `metrics`: ISO 2631-1 comfort, road load and statistics of sampled signals.
 //! 4. `road`: profiles, their synthesis, filters, analysis and file formats.
-//! 5. `params`, `model`, `eigen`, `nonlinear`: the bus, its equations of motion and the
-//!    eigen-decomposition of its state matrix (faer).
+//! 5. `params`, `model`, `eigen`, `nonlinear`, `vehicle`: the bus, its equations of motion, the
+//!    eigen-decomposition of its state matrix (faer), and a vehicle: the bus with its nonlinear
+//!    settings, loaded from one file.
 //! 6. `excitation`, `block`, `solver`, `energy`, `run`: one run in the time domain.
-//! 7. `vehicle`: a bus with its nonlinear settings, loaded from one file.
-//! 8. `run_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs and of the model.
-//! 9. `sweep`: grids of runs.
-//! 10. `assess`: road damage, roughness, fuel and CO2 from sweeps of cases.
+//! 7. `run_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs and of the model.
+//! 8. `sweep`: grids of runs.
+//! 9. `assess`: road damage, roughness, fuel and CO2 from sweeps of cases.
 
 pub mod assess;
 pub(crate) mod block;
@@ -58,9 +58,6 @@ pub use error::{BusdynError, Result};
 pub use nonlinear::Nonlinear;
 pub use params::BusParams;
 pub use road::Profile;
-pub use run::{
-    InitialState, Integrated, Response, RunConfig, Simulation, integrate, simulate,
-    simulate_nonlinear,
-};
+pub use run::{InitialState, Integrated, Response, RunConfig, Simulation, integrate, simulate};
 pub use solver::{SolverConfig, SolverKind};
 pub use vehicle::Vehicle;

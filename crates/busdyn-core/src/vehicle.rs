@@ -7,8 +7,6 @@ use crate::error::{BusdynError, Result};
 use crate::io::key_lines::KeyStyle;
 use crate::nonlinear::Nonlinear;
 use crate::params::{BusParams, parse_params_file};
-use crate::road::Profile;
-use crate::run::{RunConfig, Simulation, simulate_nonlinear};
 
 /// The shipped example of an IK-301 with nonlinear characteristics (`data/ik301_nonlinear.toml`).
 pub const IK301_NONLINEAR_TOML: &str = include_str!("../../../data/ik301_nonlinear.toml");
@@ -87,11 +85,6 @@ impl Vehicle {
         crate::nonlinear::NonlinearModel::new(&self.params, &self.nonlinear).map(|_| ())
     }
 
-    /// Simulate the vehicle on `road` (see [`simulate_nonlinear`]).
-    pub fn simulate(&self, road: &Profile, run: &RunConfig) -> Result<Simulation> {
-        simulate_nonlinear(&self.params, &self.nonlinear, road, run)
-    }
-
     /// The vehicle as a TOML document: the linear parameters, then the `[nonlinear]` table.
     pub fn to_toml_string(&self) -> String {
         let mut s = self.params.to_toml_string();
@@ -104,6 +97,13 @@ impl Vehicle {
             s.push_str(&toml::to_string(&doc).unwrap_or_default());
         }
         s
+    }
+}
+
+impl From<BusParams> for Vehicle {
+    /// The linear vehicle with these parameters ([`Vehicle::linear`]).
+    fn from(params: BusParams) -> Self {
+        Self::linear(params)
     }
 }
 

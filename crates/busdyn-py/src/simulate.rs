@@ -9,7 +9,7 @@ use busdyn_core::run::NonlinearSummary;
 use busdyn_core::run::{InitialState, Integrated, Simulation};
 use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::solver::{SolverConfig, SolverKind};
-use busdyn_core::{RunConfig, integrate};
+use busdyn_core::{RunConfig, Vehicle, integrate};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::PyKeyError;
@@ -89,7 +89,17 @@ pub fn simulate(
         front_start,
     )?;
     let road_description = road.describe();
-    let run = crate::convert::detach(py, move || integrate(&p, &nl, &road.profile, &run)).py()?;
+    let run = crate::convert::detach(py, move || {
+        integrate(
+            &Vehicle {
+                params: p,
+                nonlinear: nl,
+            },
+            &road.profile,
+            &run,
+        )
+    })
+    .py()?;
     Ok(PySimulation::new(run, road_description))
 }
 

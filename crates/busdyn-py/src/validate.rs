@@ -157,7 +157,7 @@ pub fn validate<'py>(
         front_start,
     )?;
     let report = crate::convert::detach(py, move || {
-        let sim = core_simulate(&p, &road.profile, &run)?;
+        let sim = core_simulate(&p.into(), &road.profile, &run)?;
         ValidationReport::of(&road.describe(), &sim, &recs)
     })
     .py()?;

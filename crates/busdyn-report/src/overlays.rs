@@ -8,7 +8,7 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use busdyn_core::sweep::{CaseResult, PaperGrid, SweepResult, SweepSpec};
-use busdyn_core::{BusdynError, Result, RunConfig, simulate, simulate_nonlinear};
+use busdyn_core::{BusdynError, Result, RunConfig, simulate};
 use busdyn_plot::{Axis, LineChart, RefLine, Series};
 
 use crate::figures::{NamedFigure, level_label, panel_range, plot_error};
@@ -50,10 +50,7 @@ fn resimulate(spec: &SweepSpec, case: &CaseResult, pct: f64) -> Result<Level> {
         speed_kmh: case.speed_kmh,
         ..spec.run
     };
-    let sim = match &case.nonlinear {
-        Some(nl) => simulate_nonlinear(&case.params, nl, &road, &run)?,
-        None => simulate(&case.params, &road, &run)?,
-    };
+    let sim = simulate(&case.vehicle(), &road, &run)?;
     let r = &sim.response;
     let st = sim.model.static_loads;
     Ok(Level {

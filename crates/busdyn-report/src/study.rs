@@ -142,7 +142,7 @@ pub fn build_report(
 ) -> Result<StudyReport> {
     let road_label = study.road.describe();
     let profile = &*study.road.profile;
-    let sim = simulate(&study.params, profile, &study.run)?;
+    let sim = simulate(&study.params.into(), profile, &study.run)?;
     let metrics = RunMetrics::of_response(&sim.model, &sim.run, &sim.response)?;
     let info = RoadInfo::of(profile, None)?;
     let spec = SweepSpec {

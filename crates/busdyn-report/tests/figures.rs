@@ -45,7 +45,7 @@ fn by_stem<'a>(figs: &'a [NamedFigure], stem: &str) -> &'a NamedFigure {
 #[test]
 fn run_figures_are_svg_and_cover_the_runs_extremes() {
     let road = Road::default_road();
-    let sim = simulate(&BusParams::ik301(), &road.profile, &short_run()).unwrap();
+    let sim = simulate(&BusParams::ik301().into(), &road.profile, &short_run()).unwrap();
     let figs = run_figures(&sim, &road.describe()).unwrap();
     let stems: Vec<&str> = figs.iter().map(|f| f.stem.as_str()).collect();
     assert_eq!(
@@ -144,7 +144,7 @@ fn paper_study_gives_heat_maps_and_ten_overlays() {
     }
     numbers_in(svg);
     // The overlay's nominal curve is the nominal run itself: its range matches a fresh run.
-    let nominal = simulate(&BusParams::ik301(), &road.profile, &short_run()).unwrap();
+    let nominal = simulate(&BusParams::ik301().into(), &road.profile, &short_run()).unwrap();
     let (lo, hi) = min_max(nominal.response.driver_acceleration());
     assert!(f6.panels[0].min <= lo && f6.panels[0].max >= hi);
     // Softer springs carry less of the road to the driver (the paper's Table 4 trend): the

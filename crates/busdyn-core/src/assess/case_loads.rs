@@ -18,6 +18,7 @@ use crate::params::BusParams;
 use crate::road::Profile;
 use crate::run::{InitialState, RunConfig, simulate};
 use crate::run_metrics::RunMetrics;
+use crate::vehicle::Vehicle;
 
 /// What the chain needs of one case's loads.
 pub(super) struct CaseLoads {
@@ -124,7 +125,7 @@ pub(super) fn simulated_loads(
         initial: InitialState::Equilibrium,
         ..RunConfig::default()
     };
-    let sim = simulate(p, road, &run)?;
+    let sim = simulate(&Vehicle::linear(*p), road, &run)?;
     let st = sim.model.static_loads;
     let z = &sim.response.tyre_load_n;
     let axles = [

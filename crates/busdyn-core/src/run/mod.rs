@@ -13,13 +13,13 @@ use crate::energy::{Dissipation, EnergyMeter};
 use crate::error::{BusdynError, Result};
 use crate::excitation::{RoadReference, SampledInput, WheelPath};
 use crate::model::{Input, Model, NQ, State, Vec6, dof};
-use crate::nonlinear::Nonlinear;
 use crate::nonlinear::{
     EventCounter, LinkSample, NonlinearEvents, NonlinearModel, linear_laws, link,
 };
-use crate::params::{BusParams, G};
+use crate::params::G;
 use crate::road::Profile;
 use crate::solver::{SolverConfig, SolverStats};
+use crate::vehicle::Vehicle;
 
 pub use nonlinear_summary::{AxleDamperSummary, NonlinearSummary};
 
@@ -605,16 +605,21 @@ impl Simulation {
     }
 }
 
-/// Simulate the bus on `road` with `run`: validate everything, sample the wheel inputs,
-/// integrate with the chosen solver and collect every output.
+/// Simulate `vehicle` on `road` with `run`: validate everything, sample the wheel inputs,
+/// integrate with the chosen solver and collect every output. The one way in for a run: a
+/// linear vehicle ([`Vehicle::linear`], or any
+/// [`BusParams`](crate::params::BusParams) through `From`) runs the paper's
+/// model; a vehicle with nonlinear characteristics (docs/nonlinear.md) runs those, with the
+/// solver rk4, dopri5 or auto (dopri5). Neutral nonlinear settings are the linear model.
 ///
 /// The paper's nominal run — IK-301 on the default road at 80 km/h for 7 s, 1 kHz output:
 ///
 /// ```
 /// use busdyn_core::run_metrics::RunMetrics;
-/// use busdyn_core::{BusParams, RunConfig, road, simulate};
+/// use busdyn_core::{BusParams, RunConfig, Vehicle, road, simulate};
 ///
-/// let sim = simulate(&BusParams::ik301(), road::default_road(), &RunConfig::default())?;
+/// let bus = Vehicle::linear(BusParams::ik301());
+/// let sim = simulate(&bus, road::default_road(), &RunConfig::default())?;
 /// assert_eq!(sim.response.len(), 7001);
 /// // Static tyre loads by moment balance (docs/model.md, "Static tyre loads").
 /// let [front, rear] = sim.model.static_loads;
@@ -625,20 +630,8 @@ impl Simulation {
 /// assert!((0.1..0.5).contains(&aw));
 /// # Ok::<(), busdyn_core::BusdynError>(())
 /// ```
-pub fn simulate(params: &BusParams, road: &Profile, run: &RunConfig) -> Result<Simulation> {
-    Ok(integrate(params, &Nonlinear::default(), road, run)?.into_simulation())
-}
-
-/// Simulate the bus with nonlinear characteristics `nonlinear` (docs/nonlinear.md). Neutral
-/// settings are the linear model and run exactly as [`simulate`]; otherwise the solver must be
-/// rk4, dopri5 or auto (dopri5).
-pub fn simulate_nonlinear(
-    params: &BusParams,
-    nonlinear: &Nonlinear,
-    road: &Profile,
-    run: &RunConfig,
-) -> Result<Simulation> {
-    Ok(integrate(params, nonlinear, road, run)?.into_simulation())
+pub fn simulate(vehicle: &Vehicle, road: &Profile, run: &RunConfig) -> Result<Simulation> {
+    Ok(integrate(vehicle, road, run)?.into_simulation())
 }
 
 /// A run integrated but not yet expanded into its outputs: the states at the output samples
@@ -699,15 +692,11 @@ impl Integrated {
     }
 }
 
-/// Validate everything, sample the wheel inputs and integrate the bus (with `nonlinear`'s
-/// characteristics unless they are neutral) on `road` with `run`; the outputs are left to
-/// [`Integrated::response`].
-pub fn integrate(
-    params: &BusParams,
-    nonlinear: &Nonlinear,
-    road: &Profile,
-    run: &RunConfig,
-) -> Result<Integrated> {
+/// Validate everything, sample the wheel inputs and integrate `vehicle` (with its nonlinear
+/// characteristics unless they are neutral) on `road` with `run`: [`simulate`] without the
+/// outputs, which are left to [`Integrated::response`].
+pub fn integrate(vehicle: &Vehicle, road: &Profile, run: &RunConfig) -> Result<Integrated> {
+    let (params, nonlinear) = (&vehicle.params, &vehicle.nonlinear);
     run.validate()?;
     crate::limits::check_memory(
         "time histories of the run",

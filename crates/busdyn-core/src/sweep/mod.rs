@@ -44,6 +44,7 @@ use crate::params::BusParams;
 use crate::road::{Profile, RoadClass};
 use crate::run::RunConfig;
 use crate::run_metrics::{RunExtras, RunMetrics};
+use crate::vehicle::Vehicle;
 
 pub use crate::defaults::MAX_THREADS;
 
@@ -146,6 +147,16 @@ pub struct SweepResult {
     /// Some case of the whole grid runs the nonlinear model, so the table has the event
     /// columns (decided for the grid, so every chunk of it has the same columns).
     pub events: bool,
+}
+
+impl CaseResult {
+    /// The vehicle this case ran: its parameters with its nonlinear settings (linear if none).
+    pub fn vehicle(&self) -> Vehicle {
+        Vehicle {
+            params: self.params,
+            nonlinear: self.nonlinear.clone().unwrap_or_default(),
+        }
+    }
 }
 
 impl SweepResult {

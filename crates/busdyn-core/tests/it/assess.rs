@@ -556,7 +556,7 @@ fn dissipated_energy_closes_the_energy_balance_of_a_run() {
         initial: InitialState::Equilibrium,
         ..RunConfig::default()
     };
-    let sim = simulate(&BusParams::ik301(), road::default_road(), &run).unwrap();
+    let sim = simulate(&BusParams::ik301().into(), road::default_road(), &run).unwrap();
     let r = &sim.response;
     let p = &sim.model.params;
     let axle = [4, 5];
@@ -602,8 +602,8 @@ fn dissipation_grows_with_the_square_of_the_road_height() {
         ..RunConfig::default()
     };
     let p = BusParams::ik301();
-    let d1 = trapezoid_dissipation(&simulate(&p, base, &run).unwrap()).unwrap();
-    let d2 = trapezoid_dissipation(&simulate(&p, &double, &run).unwrap()).unwrap();
+    let d1 = trapezoid_dissipation(&simulate(&p.into(), base, &run).unwrap()).unwrap();
+    let d2 = trapezoid_dissipation(&simulate(&p.into(), &double, &run).unwrap()).unwrap();
     close(d2.total_w(), 4.0 * d1.total_w(), 1e-9 * d2.total_w(), "x4");
 }
 
@@ -1511,7 +1511,7 @@ fn run_dissipation_agrees_with_the_trapezoid_estimate() {
     // The run's energy meter integrates each interval exactly; the trapezoid on the sampled
     // rates is a second, independent estimate that must agree to its own O(dt²) error.
     let sim = simulate(
-        &BusParams::ik301(),
+        &BusParams::ik301().into(),
         busdyn_core::road::default_road(),
         &RunConfig::default(),
     )

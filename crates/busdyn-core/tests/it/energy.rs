@@ -53,7 +53,7 @@ fn total_energy_linear(p: &BusParams, r: &Response, k: usize) -> f64 {
 #[test]
 fn linear_exact_run_balances_energy_on_the_default_road() {
     let p = BusParams::ik301();
-    let sim = simulate(&p, road::default_road(), &RunConfig::default()).unwrap();
+    let sim = simulate(&p.into(), road::default_road(), &RunConfig::default()).unwrap();
     let d = sim.response.dissipation;
     let b = d.balance;
     eprintln!("linear exact, default road: {d:#?}");
@@ -162,7 +162,7 @@ fn steady_state_damper_power_matches_the_frequency_response() {
 }
 
 fn check_balance(v: &Vehicle, road: &Profile, run: &RunConfig, tol: f64, what: &str) {
-    let sim = v.simulate(road, run).unwrap();
+    let sim = simulate(v, road, run).unwrap();
     let d = sim.response.dissipation;
     let b = d.balance;
     eprintln!(

@@ -130,7 +130,7 @@ fn frf_matches_the_steady_state_of_a_time_domain_run_on_a_sine_road() {
             duration_s: 12.0,
             ..RunConfig::default()
         };
-        let sim = simulate(&p, &road, &run).unwrap();
+        let sim = simulate(&p.into(), &road, &run).unwrap();
         let r = &sim.response;
         // The last 6 s (transients have decayed by e^{−3.2·6}); whole periods at these f.
         let (k0, k1) = (6000, 12000);

@@ -273,7 +273,7 @@ fn numerically_meaningless_parameters_are_refused_with_the_reason() {
         for e in [
             modes(&p).unwrap_err().to_string(),
             frf(&p, 80.0, &[1.0, 10.0]).unwrap_err().to_string(),
-            simulate(&p, road::default_road(), &RunConfig::default())
+            simulate(&p.into(), road::default_road(), &RunConfig::default())
                 .unwrap_err()
                 .to_string(),
         ] {

@@ -272,7 +272,7 @@ fn spectral_aw_and_dlc_agree_with_long_time_domain_runs() {
             duration_s: 88.0,
             ..RunConfig::default()
         };
-        let sim = simulate(&p, &road, &run).unwrap();
+        let sim = simulate(&p.into(), &road, &run).unwrap();
         let r = &sim.response;
         let k0 = 5000;
         let wk = weight(r.driver_acceleration(), 1000.0, Weighting::Wk).unwrap();

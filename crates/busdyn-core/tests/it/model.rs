@@ -167,7 +167,7 @@ fn flat_road_gives_identically_zero_response() {
     for solver in ["exact", "rk4", "dopri5"] {
         let mut run = RunConfig::default();
         run.solver.kind = solver.parse().unwrap();
-        let sim = simulate(&BusParams::ik301(), &flat(0.0, 200.0), &run).unwrap();
+        let sim = simulate(&BusParams::ik301().into(), &flat(0.0, 200.0), &run).unwrap();
         let r = &sim.response;
         for col in r.columns().iter().filter(|c| c.name != "t_s") {
             let expect_static =
@@ -206,7 +206,7 @@ fn a_lift_ahead_gives_rigid_body_lift_with_static_tyre_loads() {
         dt_s: 5e-3,
         ..RunConfig::default()
     };
-    let sim = simulate(&BusParams::ik301(), &road, &run).unwrap();
+    let sim = simulate(&BusParams::ik301().into(), &road, &run).unwrap();
     let r = &sim.response;
     let last = r.len() - 1;
     for j in [
@@ -247,7 +247,7 @@ fn a_road_at_a_constant_height_is_a_flat_road_from_either_initial_state() {
             duration_s: 1.0,
             ..RunConfig::default()
         };
-        let sim = simulate(&BusParams::ik301(), &flat(583.25, 1000.0), &run).unwrap();
+        let sim = simulate(&BusParams::ik301().into(), &flat(583.25, 1000.0), &run).unwrap();
         let r = &sim.response;
         assert_eq!(r.road_reference.datum_m, 583.25);
         assert_eq!(r.road_reference.mean_grade, 0.0);

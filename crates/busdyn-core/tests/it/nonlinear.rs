@@ -7,7 +7,7 @@ use busdyn_core::model::{Model, NQ, State, dof};
 use busdyn_core::nonlinear::{Nonlinear, NonlinearModel};
 use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::solver::{SolverConfig, SolverKind};
-use busdyn_core::{BusParams, RunConfig, road, simulate, simulate_nonlinear};
+use busdyn_core::{BusParams, RunConfig, Vehicle, road, simulate};
 use nalgebra::SVector;
 
 use crate::common::{Rng, example_vehicle, pothole_road, pothole_run};
@@ -68,7 +68,7 @@ fn neutral_settings_match_the_linear_exact_solver_on_the_default_road() {
         initial: busdyn_core::InitialState::Zero,
         ..RunConfig::default()
     };
-    let exact = simulate(&p, road, &exact_run).unwrap().response;
+    let exact = simulate(&p.into(), road, &exact_run).unwrap().response;
     let ex: Vec<State> = (0..exact.len())
         .map(|k| {
             State::from_fn(|i, _| {
@@ -108,7 +108,7 @@ fn exact_solver_refuses_a_nonlinear_model_and_auto_picks_dopri5() {
         solver: SolverConfig::of(SolverKind::Exact),
         ..RunConfig::default()
     };
-    let e = v.simulate(road, &run).unwrap_err().to_string();
+    let e = simulate(&v, road, &run).unwrap_err().to_string();
     assert!(
         e.contains("exact")
             && e.contains("tyre lift-off")
@@ -116,22 +116,24 @@ fn exact_solver_refuses_a_nonlinear_model_and_auto_picks_dopri5() {
             && e.contains("rk4, dopri5 or auto"),
         "{e}"
     );
-    let auto = v.simulate(road, &RunConfig::default()).unwrap();
-    let dopri = v
-        .simulate(
-            road,
-            &RunConfig {
-                solver: SolverConfig::of(SolverKind::Dopri5),
-                ..RunConfig::default()
-            },
-        )
-        .unwrap();
+    let auto = simulate(&v, road, &RunConfig::default()).unwrap();
+    let dopri = simulate(
+        &v,
+        road,
+        &RunConfig {
+            solver: SolverConfig::of(SolverKind::Dopri5),
+            ..RunConfig::default()
+        },
+    )
+    .unwrap();
     assert_eq!(auto.response, dopri.response);
     // For the linear model auto is the exact solver, bit for bit.
     let p = BusParams::ik301();
     assert_eq!(
-        simulate(&p, road, &RunConfig::default()).unwrap().response,
-        simulate(&p, road, &run).unwrap().response
+        simulate(&p.into(), road, &RunConfig::default())
+            .unwrap()
+            .response,
+        simulate(&p.into(), road, &run).unwrap().response
     );
     assert_eq!(SolverKind::Auto.resolve(false), SolverKind::Exact);
     assert_eq!(SolverKind::Auto.resolve(true), SolverKind::Dopri5);
@@ -143,12 +145,20 @@ fn pothole_linear_tyre_pulls_the_road_and_the_unilateral_one_does_not() {
     let road = pothole_road();
     let p = BusParams::ik301();
     let run = pothole_run(SolverConfig::default());
-    let lin = simulate(&p, &road, &run).unwrap();
+    let lin = simulate(&p.into(), &road, &run).unwrap();
     let lift = Nonlinear {
         tyre_lift_off: true,
         ..Nonlinear::default()
     };
-    let nl = simulate_nonlinear(&p, &lift, &road, &run).unwrap();
+    let nl = simulate(
+        &Vehicle {
+            params: p,
+            nonlinear: lift,
+        },
+        &road,
+        &run,
+    )
+    .unwrap();
     let lm = RunMetrics::of_response(&lin.model, &lin.run, &lin.response).unwrap();
     let nm = RunMetrics::of_response(&nl.model, &nl.run, &nl.response).unwrap();
     for (name, m) in [("linear", &lm), ("lift-off", &nm)] {
@@ -185,9 +195,7 @@ fn pothole_linear_tyre_pulls_the_road_and_the_unilateral_one_does_not() {
 fn airborne_axle_moves_under_suspension_force_and_gravity_alone() {
     let road = pothole_road();
     let v = example_vehicle();
-    let sim = v
-        .simulate(&road, &pothole_run(SolverConfig::default()))
-        .unwrap();
+    let sim = simulate(&v, &road, &pothole_run(SolverConfig::default())).unwrap();
     let r = &sim.response;
     let nl = r.nonlinear.as_ref().unwrap();
     let p = &v.params;
@@ -270,9 +278,7 @@ fn solvers_converge_across_contact_and_stop_transitions() {
     // size controls the error at the events. Reference: dopri5 at rtol 1e-12 (it agrees with
     // rtol 1e-13 to 3e-12).
     let v = stop_vehicle();
-    let sim = v
-        .simulate(&pothole_road(), &pothole_run(SolverConfig::default()))
-        .unwrap();
+    let sim = simulate(&v, &pothole_road(), &pothole_run(SolverConfig::default())).unwrap();
     let ev = sim.response.nonlinear.as_ref().unwrap().events;
     eprintln!(
         "stop vehicle on the pothole road: {ev:?}; {:?}",
@@ -338,9 +344,7 @@ fn solvers_converge_across_contact_and_stop_transitions() {
 #[test]
 fn stops_balance_energy_and_count_impacts() {
     let v = stop_vehicle();
-    let sim = v
-        .simulate(&pothole_road(), &pothole_run(SolverConfig::default()))
-        .unwrap();
+    let sim = simulate(&v, &pothole_road(), &pothole_run(SolverConfig::default())).unwrap();
     let b = sim.response.dissipation.balance;
     eprintln!("stop vehicle balance: {b:?}");
     assert!(b.residual_j.abs() <= 1e-4 * b.dissipated_j);
@@ -390,7 +394,15 @@ fn linear_and_nonlinear_compared_on_the_default_road_and_the_pothole() {
             ("lift-off + seat separation", lift.clone()),
             ("data/ik301_nonlinear.toml", example.nonlinear.clone()),
         ] {
-            let sim = simulate_nonlinear(&p, &nl, road, run).unwrap();
+            let sim = simulate(
+                &Vehicle {
+                    params: p,
+                    nonlinear: nl,
+                },
+                road,
+                run,
+            )
+            .unwrap();
             let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
             eprintln!(
                 "| {name} | {model} | {:.4} | {:.4} | {:.3} | {:.3} | {:.3} | {:.2} | {:.2} | {:.0} |",
@@ -438,9 +450,17 @@ fn sweeps_vary_nonlinear_settings_through_the_same_solver_dispatch() {
         (3.0, 3.0)
     );
     let road = road::default_road();
-    let lin = simulate(&spec.params, road, &spec.run).unwrap();
+    let lin = simulate(&spec.params.into(), road, &spec.run).unwrap();
     let lm = RunMetrics::of_response(&lin.model, &lin.run, &lin.response).unwrap();
-    let one = simulate_nonlinear(&spec.params, &nl3, road, &spec.run).unwrap();
+    let one = simulate(
+        &Vehicle {
+            params: spec.params,
+            nonlinear: nl3.clone(),
+        },
+        road,
+        &spec.run,
+    )
+    .unwrap();
     let om = RunMetrics::of_response(&one.model, &one.run, &one.response).unwrap();
     for (case, single) in [(&res.cases[0].metrics, &lm), (&res.cases[1].metrics, &om)] {
         assert_eq!(

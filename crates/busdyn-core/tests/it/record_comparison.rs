@@ -32,7 +32,7 @@ fn run() -> busdyn_core::Simulation {
         duration_s: 3.0,
         ..RunConfig::default()
     };
-    simulate(&BusParams::ik301(), default_road(), &cfg).unwrap()
+    simulate(&BusParams::ik301().into(), default_road(), &cfg).unwrap()
 }
 
 #[test]

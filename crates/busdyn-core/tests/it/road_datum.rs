@@ -25,7 +25,7 @@ fn moved(start_m: f64, datum_m: f64, grade: f64) -> Profile {
 }
 
 fn metrics(road: &Profile, run: &RunConfig) -> RunMetrics {
-    let sim = simulate(&BusParams::ik301(), road, run).unwrap();
+    let sim = simulate(&BusParams::ik301().into(), road, run).unwrap();
     RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap()
 }
 
@@ -188,7 +188,7 @@ fn a_profile_logged_by_time_is_interpolated_at_the_wheels_and_says_so() {
         .collect();
     let z: Vec<f64> = x.iter().map(|&xi| d.elevation_at(xi).unwrap()).collect();
     let jittered = Profile::new(x, z, "jittered").unwrap();
-    let sim = simulate(&BusParams::ik301(), &jittered, &RunConfig::default()).unwrap();
+    let sim = simulate(&BusParams::ik301().into(), &jittered, &RunConfig::default()).unwrap();
     let r = sim.response.road_reference;
     let [lo, hi] = r.nonuniform_spacing_m.expect("non-uniform");
     assert!(lo < 0.035 && hi > 0.065, "{lo} {hi}");

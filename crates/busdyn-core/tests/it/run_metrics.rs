@@ -9,7 +9,7 @@ use busdyn_core::{BusParams, RunConfig, road, simulate};
 
 fn nominal() -> (busdyn_core::Simulation, RunMetrics) {
     let sim = simulate(
-        &BusParams::ik301(),
+        &BusParams::ik301().into(),
         road::default_road(),
         &RunConfig::default(),
     )
@@ -39,7 +39,7 @@ fn time_and_frequency_domain_aw_agree_on_the_simulated_driver_acceleration() {
         p.c_ra *= stiff;
         p.b_fa *= damp;
         p.b_ra *= damp;
-        let sim = simulate(&p, road::default_road(), &RunConfig::default()).unwrap();
+        let sim = simulate(&p.into(), road::default_road(), &RunConfig::default()).unwrap();
         let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
         assert!(
             (m.comfort.as_ref().unwrap().aw - m.comfort.as_ref().unwrap().aw_freq).abs()
@@ -110,7 +110,7 @@ fn loss_of_contact_is_reported() {
         center_m: 60.0,
     };
     let road = bump.apply(road::default_road()).unwrap();
-    let sim = simulate(&BusParams::ik301(), &road, &RunConfig::default()).unwrap();
+    let sim = simulate(&BusParams::ik301().into(), &road, &RunConfig::default()).unwrap();
     let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
     assert!(m.front_axle_load.zero_load_fraction > 0.0);
     assert!(

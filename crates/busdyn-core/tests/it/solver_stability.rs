@@ -112,7 +112,7 @@ fn rk4_beyond_the_limit_is_refused_with_the_largest_stable_step() {
     assert!((0.032..0.0322).contains(&limit), "{limit}");
     // The example: `busdyn simulate --solver rk4 --dt 0.04` printed DLC 2.2e69.
     let e = simulate(
-        &BusParams::ik301(),
+        &BusParams::ik301().into(),
         road::default_road(),
         &rk4_run(0.04, 7.0),
     )
@@ -126,7 +126,7 @@ fn rk4_beyond_the_limit_is_refused_with_the_largest_stable_step() {
     // Two substeps halve the step: accepted.
     let mut run = rk4_run(0.04, 7.0);
     run.solver.rk4_substeps = 2;
-    simulate(&BusParams::ik301(), road::default_road(), &run).unwrap();
+    simulate(&BusParams::ik301().into(), road::default_road(), &run).unwrap();
 }
 
 #[test]
@@ -136,7 +136,7 @@ fn rk4_just_below_the_limit_runs_bounded_and_just_above_grows() {
     // dt = 0.032 s (0.4 % below the limit), 200 steps.
     let below = rk4_run(0.032, 6.4);
     let peak_load = |run: &RunConfig| {
-        let sim = simulate(&p, road::default_road(), run).unwrap();
+        let sim = simulate(&p.into(), road::default_road(), run).unwrap();
         let st = sim.model.static_loads[0];
         sim.response.tyre_load_n[0]
             .iter()
@@ -151,7 +151,7 @@ fn rk4_just_below_the_limit_runs_bounded_and_just_above_grows() {
     // 1.2 % above: refused, and the step really diverges (integrated without the check: one
     // step multiplies the fastest mode by |R(−0.0325·86.72)| = 1.05, 300 steps by ~10^6).
     let above = rk4_run(0.0325, 0.0325 * 300.0);
-    let e = simulate(&p, road::default_road(), &above).unwrap_err();
+    let e = simulate(&p.into(), road::default_road(), &above).unwrap_err();
     assert!(e.to_string().contains("rk4 step"), "{e}");
     let input = above
         .sample_input(road::default_road(), p.wheelbase())
@@ -167,15 +167,12 @@ fn rk4_just_below_the_limit_runs_bounded_and_just_above_grows() {
 #[test]
 fn nonlinear_rk4_is_refused_beyond_the_linearised_limit_and_warned_near_it() {
     let v = Vehicle::from_toml_str(IK301_NONLINEAR_TOML, "ik301_nonlinear.toml").unwrap();
-    let e = v
-        .simulate(road::default_road(), &rk4_run(0.04, 7.0))
+    let e = simulate(&v, road::default_road(), &rk4_run(0.04, 7.0))
         .unwrap_err()
         .to_string();
     assert!(e.contains("linearisation") && e.contains("rk4 step"), "{e}");
     // 0.02 s: within the linear limit (0.0321 s) but above half of it.
-    let sim = v
-        .simulate(road::default_road(), &rk4_run(0.02, 7.0))
-        .unwrap();
+    let sim = simulate(&v, road::default_road(), &rk4_run(0.02, 7.0)).unwrap();
     let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
     assert!(
         m.warnings()
@@ -185,9 +182,7 @@ fn nonlinear_rk4_is_refused_beyond_the_linearised_limit_and_warned_near_it() {
         m.warnings()
     );
     // 0.01 s: no note.
-    let sim = v
-        .simulate(road::default_road(), &rk4_run(0.01, 7.0))
-        .unwrap();
+    let sim = simulate(&v, road::default_road(), &rk4_run(0.01, 7.0)).unwrap();
     let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
     assert!(m.solver_notes.is_empty(), "{:?}", m.solver_notes);
 }

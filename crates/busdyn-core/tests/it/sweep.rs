@@ -37,7 +37,7 @@ fn each_case_equals_a_single_simulation_of_its_parameters() {
     p.b_fa *= 0.75;
     p.b_ra *= 0.75;
     assert_eq!(case.params, p);
-    let sim = simulate(&p, road::default_road(), &RunConfig::default()).unwrap();
+    let sim = simulate(&p.into(), road::default_road(), &RunConfig::default()).unwrap();
     let m = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
     assert_eq!(
         case.metrics.comfort.as_ref().unwrap().aw,

@@ -52,7 +52,7 @@ fn streamed_case_metrics_equal_the_full_simulation_bit_for_bit() {
         for case in &res.cases {
             let mut r = run;
             r.speed_kmh = case.speed_kmh;
-            let sim = simulate(&case.params, &profile, &r).unwrap();
+            let sim = simulate(&case.params.into(), &profile, &r).unwrap();
             let full = RunMetrics::of_response(&sim.model, &sim.run, &sim.response).unwrap();
             assert_eq!(
                 json(&case.metrics),
