@@ -11,7 +11,7 @@ use busdyn_core::freq::eigen::decompose;
 use busdyn_core::freq::{SpectralRoad, evaluate};
 use busdyn_core::model::Model;
 use busdyn_core::sweep::{
-    Axis, RoadSource, SweepControl, SweepSpec, paper_axes, run_spectral_sweep, run_sweep,
+    Axis, RoadSource, Sweep, SweepControl, SweepSpec, paper_axes, run_spectral_sweep,
 };
 use busdyn_core::{BusParams, RunConfig};
 use rayon::prelude::*;
@@ -22,7 +22,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn spec(steps: usize) -> SweepSpec {
     SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: RoadSource::default_road(),
         run: RunConfig::default(),
         axes: paper_axes(steps).unwrap(),
@@ -71,11 +71,11 @@ fn one_case(c: &mut Criterion) {
     g.finish();
     // Time domain: the paper's 5 × 5 grid on one thread, reported per case.
     let s = spec(5);
-    let params = grid_params(&s.axes, &s.params);
+    let params = grid_params(&s.axes, &s.vehicle.params);
     let mut g = c.benchmark_group("grid_5x5_threads_1");
     g.throughput(Throughput::Elements(25));
     g.bench_function("time_domain_sweep", |b| {
-        b.iter(|| black_box(run_sweep(&s, 1, None).unwrap()))
+        b.iter(|| black_box(Sweep::new(&s).threads(1).run().unwrap()))
     });
     g.bench_function("spectral", |b| {
         b.iter(|| black_box(spectral_grid(&params, &road, 1)))
@@ -85,7 +85,7 @@ fn one_case(c: &mut Criterion) {
 
 fn big_grid(c: &mut Criterion) {
     let s = spec(100);
-    let params = grid_params(&s.axes, &s.params);
+    let params = grid_params(&s.axes, &s.vehicle.params);
     let road = SpectralRoad::default_road();
     let mut g = c.benchmark_group("grid_100x100_threads_2");
     g.throughput(Throughput::Elements(10_000));
@@ -101,7 +101,7 @@ fn big_grid(c: &mut Criterion) {
     });
     g.measurement_time(Duration::from_secs(60));
     g.bench_function("time_domain_sweep", |b| {
-        b.iter(|| black_box(run_sweep(&s, 2, None).unwrap()))
+        b.iter(|| black_box(Sweep::new(&s).threads(2).run().unwrap()))
     });
     g.finish();
 }

@@ -5,9 +5,7 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use busdyn_core::sweep::{
-    RoadSource, SweepControl, SweepSpec, paper_axes, run_replicates, run_sweep,
-};
+use busdyn_core::sweep::{RoadSource, Sweep, SweepSpec, paper_axes};
 use busdyn_core::{BusParams, RunConfig};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
@@ -16,7 +14,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn spec(steps: usize) -> SweepSpec {
     SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: RoadSource::default_road(),
         run: RunConfig::default(),
         axes: paper_axes(steps).unwrap(),
@@ -35,7 +33,7 @@ fn sweeps(c: &mut Criterion) {
         }
         for threads in [1, 2] {
             g.bench_function(format!("threads_{threads}"), |b| {
-                b.iter(|| black_box(run_sweep(&s, threads, None).unwrap()))
+                b.iter(|| black_box(Sweep::new(&s).threads(threads).run().unwrap()))
             });
         }
         g.finish();
@@ -45,12 +43,7 @@ fn sweeps(c: &mut Criterion) {
     g.throughput(Throughput::Elements(200));
     for threads in [1, 2] {
         g.bench_function(format!("threads_{threads}"), |b| {
-            b.iter(|| {
-                black_box(
-                    run_replicates(&s, &Default::default(), 8, threads, SweepControl::default())
-                        .unwrap(),
-                )
-            })
+            b.iter(|| black_box(Sweep::new(&s).threads(threads).replicates(8).unwrap()))
         });
     }
     g.finish();

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use busdyn_core::recommend::{RecommendConfig, RecommendRule, Recommendation, recommend};
 use busdyn_core::sweep::{
-    SweepControl, SweepMethod, SweepSpec, resolve_threads, run_spectral_sweep, run_sweep_with,
+    Sweep, SweepControl, SweepMethod, SweepSpec, resolve_threads, run_spectral_sweep,
 };
 use busdyn_core::{BusdynError, Result, defaults};
 use busdyn_plot::{Axis as PlotAxis, Scatter};
@@ -94,7 +94,7 @@ pub fn run(a: &RecommendArgs, out: &mut Out) -> Result<()> {
     let road = a.road.build()?;
     let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
     let spec = SweepSpec {
-        params: a.params.load()?,
+        vehicle: a.params.load()?.into(),
         road: road.sweep_source(),
         run: a.run.config()?,
         axes,
@@ -105,7 +105,7 @@ pub fn run(a: &RecommendArgs, out: &mut Out) -> Result<()> {
     };
     let (points, road_label) = match a.method {
         SweepMethod::Time => {
-            let r = run_sweep_with(&spec, threads, control)?;
+            let r = Sweep::new(&spec).threads(threads).control(control).run()?;
             (r.design_points()?, road.describe())
         }
         SweepMethod::Spectral => {

@@ -8,7 +8,7 @@
 use busdyn_core::freq::fit::{RoadFitConfig, fit_road, parse_targets};
 use busdyn_core::freq::{SpectralRoad, evaluate, modes};
 use busdyn_core::recommend::{DesignPoint, RecommendConfig, recommend};
-use busdyn_core::sweep::{RoadSource, SweepSpec, paper_axes, run_sweep};
+use busdyn_core::sweep::{RoadSource, Sweep, SweepSpec, paper_axes};
 use busdyn_core::{BusParams, RunConfig};
 
 fn main() -> busdyn_core::Result<()> {
@@ -97,12 +97,12 @@ fn main() -> busdyn_core::Result<()> {
     }
 
     let spec = SweepSpec {
-        params: p,
+        vehicle: p.into(),
         road: RoadSource::default_road(),
         run: RunConfig::default(),
         axes: paper_axes(5)?,
     };
-    let sweep = run_sweep(&spec, 2, None)?;
+    let sweep = Sweep::new(&spec).threads(2).run()?;
     let points: Vec<DesignPoint> = sweep.design_points()?;
     let r = recommend(&points, &RecommendConfig::default())?;
     println!(

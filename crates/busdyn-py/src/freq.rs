@@ -13,8 +13,8 @@ use busdyn_core::freq::{
 use busdyn_core::recommend::{RecommendConfig, RecommendRule, recommend as core_recommend};
 use busdyn_core::road::{MovingAverageBandPass, RoadClass};
 use busdyn_core::sweep::{
-    ColumnData, MAX_THREADS, SweepControl, SweepMethod, SweepSpec, resolve_threads,
-    run_spectral_sweep, run_sweep_with,
+    ColumnData, MAX_THREADS, Sweep, SweepControl, SweepMethod, SweepSpec, resolve_threads,
+    run_spectral_sweep,
 };
 use busdyn_core::{BusParams, RunConfig};
 use numpy::PyArray1;
@@ -193,7 +193,7 @@ pub fn spectral_sweep<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let threads = threads_of(threads)?;
     let spec = SweepSpec {
-        params: PyParams::from_arg(params)?,
+        vehicle: PyParams::from_arg(params)?.into(),
         road: PyRoad::sweep_source(road),
         run: RunConfig {
             speed_kmh,
@@ -275,7 +275,7 @@ pub fn recommend<'py>(
         None,
     )?;
     let spec = SweepSpec {
-        params,
+        vehicle: params.into(),
         road: road.sweep_source(),
         run,
         axes: axes_from(vary, steps)?,
@@ -288,7 +288,7 @@ pub fn recommend<'py>(
     let work = || -> busdyn_core::Result<_> {
         Ok(match method {
             SweepMethod::Time => {
-                let r = run_sweep_with(&spec, threads, control)?;
+                let r = Sweep::new(&spec).threads(threads).control(control).run()?;
                 (r.design_points()?, road.describe())
             }
             SweepMethod::Spectral => {

@@ -3,10 +3,11 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use busdyn_core::Vehicle;
 use busdyn_core::road::RoadClass;
 use busdyn_core::sweep::{
-    Axis, ColumnData, MAX_PAPER_STEPS, MAX_REPLICATES, MAX_THREADS, SweepControl, SweepSpec,
-    grid_size, paper_axes, resolve_threads, run_replicate_points, run_sweep_table,
+    Axis, ColumnData, MAX_PAPER_STEPS, MAX_REPLICATES, MAX_THREADS, Sweep, SweepControl, SweepSpec,
+    grid_size, paper_axes, resolve_threads,
 };
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -156,7 +157,10 @@ pub fn sweep<'py>(
         Some(t) => int_in(t, "threads", 1, MAX_THREADS as i64)? as usize,
     };
     let spec = SweepSpec {
-        params: PyParams::from_arg(params)?,
+        vehicle: Vehicle {
+            params: PyParams::from_arg(params)?,
+            nonlinear: nl,
+        },
         road: PyRoad::sweep_source(road),
         run: run_config(
             speed_kmh,
@@ -191,13 +195,16 @@ pub fn sweep<'py>(
             ));
         }
     };
+    let mut sweep = Sweep::new(&spec).threads(threads).control(control);
+    if let Some(r) = range {
+        sweep = sweep.cases(r);
+    }
     let (result, signal) = interruptible(
         py,
         || cancel.store(true, Ordering::SeqCst),
         || match replicates {
-            None => run_sweep_table(&spec, &nl, range.clone(), threads, control),
-            Some(n) => run_replicate_points(&spec, &nl, n, range.clone(), threads, control)
-                .map(|r| r.columns()),
+            None => sweep.table(),
+            Some(n) => sweep.replicates(n).map(|r| r.columns()),
         },
     )?;
     if let Some(e) = signal {

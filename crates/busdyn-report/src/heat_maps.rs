@@ -252,14 +252,13 @@ pub fn replicate_heat_maps(result: &ReplicateResult, road_label: &str) -> Result
 #[cfg(test)]
 mod tests {
     use super::*;
-    use busdyn_core::nonlinear::Nonlinear;
     use busdyn_core::road::RoadSpec;
-    use busdyn_core::sweep::{Axis, RoadSource, SweepControl, SweepSpec, run_replicates};
+    use busdyn_core::sweep::{Axis, RoadSource, Sweep, SweepControl, SweepSpec};
     use busdyn_core::{BusParams, RunConfig};
 
     fn small_study(replicates: usize) -> ReplicateResult {
         let spec = SweepSpec {
-            params: BusParams::ik301(),
+            vehicle: BusParams::ik301().into(),
             road: RoadSource::Synthetic(RoadSpec::default_road()),
             run: RunConfig {
                 duration_s: 2.0,
@@ -270,14 +269,7 @@ mod tests {
                 Axis::parse("damping=-20,20").unwrap(),
             ],
         };
-        run_replicates(
-            &spec,
-            &Nonlinear::default(),
-            replicates,
-            2,
-            SweepControl::default(),
-        )
-        .unwrap()
+        Sweep::new(&spec).threads(2).replicates(replicates).unwrap()
     }
 
     // The spectral maps are the spectral sweep's own a_w and DLC over the grid, and there is no
@@ -285,7 +277,7 @@ mod tests {
     #[test]
     fn spectral_maps_hold_the_spectral_sweeps_values() {
         let spec = SweepSpec {
-            params: BusParams::ik301(),
+            vehicle: BusParams::ik301().into(),
             road: RoadSource::Synthetic(RoadSpec::default_road()),
             run: RunConfig::default(),
             axes: vec![

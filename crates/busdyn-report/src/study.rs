@@ -13,9 +13,7 @@ use busdyn_core::metrics::stats::SignalStats;
 use busdyn_core::params::PARAMS;
 use busdyn_core::road::{Road, RoadClass, RoadInfo};
 use busdyn_core::run_metrics::RunMetrics;
-use busdyn_core::sweep::{
-    Axis, PaperGrid, SweepControl, SweepResult, SweepSpec, heat_maps, run_sweep_with,
-};
+use busdyn_core::sweep::{Axis, PaperGrid, Sweep, SweepControl, SweepResult, SweepSpec, heat_maps};
 use busdyn_core::{BusParams, Result, RunConfig, Simulation, paper, simulate};
 
 use crate::HeatMaps;
@@ -146,12 +144,15 @@ pub fn build_report(
     let metrics = RunMetrics::of_response(&sim.model, &sim.run, &sim.response)?;
     let info = RoadInfo::of(profile, None)?;
     let spec = SweepSpec {
-        params: study.params,
+        vehicle: study.params.into(),
         road: study.road.sweep_source(),
         run: study.run,
         axes: study.axes.clone(),
     };
-    let result = run_sweep_with(&spec, study.threads, control)?;
+    let result = Sweep::new(&spec)
+        .threads(study.threads)
+        .control(control)
+        .run()?;
     let run_figs = crate::run_figures(&sim, &road_label)?;
     let road_fig = crate::road_figure(profile)?;
     let maps = crate::heat_maps(&result, &road_label)?;

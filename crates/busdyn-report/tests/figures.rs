@@ -4,7 +4,7 @@
 //! that range. The HTML report holds every figure and table and nothing external.
 
 use busdyn_core::road::Road;
-use busdyn_core::sweep::{Axis, SweepControl, SweepSpec, paper_axes, run_sweep};
+use busdyn_core::sweep::{Axis, Sweep, SweepControl, SweepSpec, paper_axes};
 use busdyn_core::{BusParams, RunConfig, simulate};
 use busdyn_report::{
     NamedFigure, Provenance, Study, build_report, heat_maps, run_figures, sweep_overlays,
@@ -108,7 +108,7 @@ fn run_figures_are_svg_and_cover_the_runs_extremes() {
 fn paper_study_gives_heat_maps_and_ten_overlays() {
     let road = Road::default_road();
     let spec = SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: road.sweep_source(),
         run: short_run(),
         axes: vec![
@@ -116,7 +116,7 @@ fn paper_study_gives_heat_maps_and_ten_overlays() {
             Axis::parse("damping=-50,0,50").unwrap(),
         ],
     };
-    let result = run_sweep(&spec, 2, None).unwrap();
+    let result = Sweep::new(&spec).threads(2).run().unwrap();
     let maps = heat_maps(&result, &road.describe()).unwrap();
     assert!(maps.skipped.is_none());
     let stems: Vec<&str> = maps.figures.iter().map(|f| f.stem.as_str()).collect();
@@ -157,12 +157,12 @@ fn paper_study_gives_heat_maps_and_ten_overlays() {
 fn a_grid_without_two_numeric_axes_has_no_maps_and_no_overlays() {
     let road = Road::default_road();
     let spec = SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: road.sweep_source(),
         run: short_run(),
         axes: vec![Axis::parse("c_fa=-10,10").unwrap()],
     };
-    let result = run_sweep(&spec, 1, None).unwrap();
+    let result = Sweep::new(&spec).threads(1).run().unwrap();
     assert!(heat_maps(&result, "r").unwrap().skipped.is_some());
     assert!(
         sweep_overlays(&spec, &result, "r", None)

@@ -3,8 +3,8 @@
 use busdyn_core::io::{self, csv_out};
 use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::sweep::{
-    Axis, ColumnData, PaperGrid, SweepControl, SweepDigest, SweepMethod, SweepResult, SweepSpec,
-    Target, heat_maps, run_sweep_chunked,
+    Axis, ColumnData, PaperGrid, Sweep, SweepControl, SweepDigest, SweepMethod, SweepResult,
+    SweepSpec, Target, heat_maps,
 };
 use busdyn_core::{Result, defaults, paper};
 
@@ -33,13 +33,13 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
         std::fs::create_dir_all(dir).map_err(|e| io::io_error("write", dir, &e))?;
     }
     let spec = SweepSpec {
-        params: vehicle.params,
+        vehicle,
         road: road.sweep_source(),
         run: a.run.config()?,
         axes,
     };
     if let Some(n) = a.replicates {
-        return replicates::run(&spec, &vehicle.nonlinear, n, threads, &road_label, a, out);
+        return replicates::run(&spec, n, threads, &road_label, a, out);
     }
     let total: usize = spec.axes.iter().map(Axis::len).product();
     let bar = crate::out::progress_bar(total, "cases", 1);
@@ -61,14 +61,10 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     let comment = format!("busdyn sweep: road: {road_label}");
     let mut run_all = |mut csv: Option<&mut dyn std::io::Write>| -> Result<()> {
         let mut first = true;
-        run_sweep_chunked(
-            &spec,
-            &vehicle.nonlinear,
-            None,
-            threads,
-            chunk,
-            control,
-            &mut |part| {
+        Sweep::new(&spec)
+            .threads(threads)
+            .control(control)
+            .chunked(chunk, &mut |part| {
                 if let Some(w) = csv.as_deref_mut() {
                     let cols = part.columns();
                     if first {
@@ -80,8 +76,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
                 first = false;
                 digest.take(part);
                 Ok(())
-            },
-        )
+            })
     };
     // Files before the long tables: a reader that stops early must not cost the files.
     let ran = match &a.out {
@@ -122,7 +117,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
         r.dt_s,
         r.solver
             .kind
-            .resolve(!vehicle.is_linear() || varies_nonlinear(&spec.axes))
+            .resolve(!spec.vehicle.is_linear() || varies_nonlinear(&spec.axes))
     )?;
     writeln!(out)?;
     if let Some(dir) = &a.plot {

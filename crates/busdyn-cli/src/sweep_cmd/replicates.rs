@@ -1,10 +1,10 @@
 //! `busdyn sweep --replicates N`: the sweep on N road realisations per grid point, printed as
-//! mean ± 95 % half-width (the core's `run_replicates` does the work; docs/sweeps.md).
+//! mean ± 95 % half-width (the core's `Sweep::replicates` does the work; docs/sweeps.md).
 
 use busdyn_core::Result;
 use busdyn_core::io::{self, csv_out};
 use busdyn_core::sweep::{
-    ColumnData, PaperGrid, ReplicateResult, SweepControl, SweepSpec, heat_maps, run_replicates,
+    ColumnData, PaperGrid, ReplicateResult, Sweep, SweepControl, SweepSpec, heat_maps,
 };
 
 use super::args::SweepArgs;
@@ -14,7 +14,6 @@ use crate::out::Out;
 /// Run the replicated sweep of `spec` and print/write it.
 pub fn run(
     spec: &SweepSpec,
-    nonlinear: &busdyn_core::nonlinear::Nonlinear,
     replicates: usize,
     threads: usize,
     road_label: &str,
@@ -29,16 +28,13 @@ pub fn run(
         }
     };
     let started = std::time::Instant::now();
-    let result = run_replicates(
-        spec,
-        nonlinear,
-        replicates,
-        threads,
-        SweepControl {
+    let result = Sweep::new(spec)
+        .threads(threads)
+        .control(SweepControl {
             progress: Some(&tick),
             cancel: Some(crate::interrupt_flag()),
-        },
-    );
+        })
+        .replicates(replicates);
     if let Some(b) = &bar {
         b.finish_and_clear();
     }

@@ -31,7 +31,7 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> Result<()> {
     let road = a.road.build()?;
     let axes = a.grid.axes()?;
     let spec = SweepSpec {
-        params,
+        vehicle: params.into(),
         road: road.sweep_source(),
         run: a.run.config()?,
         axes,

@@ -1,4 +1,4 @@
-//! What a sweep run in chunks ([`super::run_sweep_chunked`]) keeps for its printed tables and
+//! What a sweep run in chunks ([`super::Sweep::chunked`]) keeps for its printed tables and
 //! figures, so that its memory stays bounded whatever the grid's size: the first rows of the
 //! table, the paper's one-at-a-time lines through nominal, and the heat-map metrics of every
 //! case (8 bytes each).

@@ -2,8 +2,9 @@
 //! changes or absolute values, alone or in the paper's groups), speed, road seed and class, run
 //! in parallel with rayon on a pool of exactly N threads. Each case yields one row of metrics;
 //! time histories live only while their case runs, the rows come back in grid order whatever
-//! the thread count, and [`run_sweep_chunked`] hands them over a chunk at a time so that a
-//! sweep's memory stays bounded as the grid grows.
+//! the thread count, and [`Sweep::chunked`] hands them over a chunk at a time so that a
+//! sweep's memory stays bounded as the grid grows. [`Sweep`] is the one way in for a grid of
+//! time-domain runs, for linear and nonlinear vehicles alike.
 
 mod axis;
 mod design_points;
@@ -27,8 +28,7 @@ pub use digest::{ROWS_SHOWN, SweepDigest};
 pub use metric_table::{METRICS, SweptMetric, heat_maps, metric};
 pub use paper_grid::{PaperGrid, PaperSlice, nominal_index, paper_axes_of};
 pub use replicates::{
-    MAX_REPLICATES, MetricSummary, ReplicatePoint, ReplicateResult, replicate_seed,
-    run_replicate_points, run_replicates, student_t_975,
+    MAX_REPLICATES, MetricSummary, ReplicatePoint, ReplicateResult, replicate_seed, student_t_975,
 };
 pub use spectral::{
     SPECTRAL_METRICS, SpectralCase, SpectralMetric, SpectralSweepResult, SweepMethod,
@@ -65,8 +65,11 @@ pub fn resolve_threads(requested: Option<i128>) -> Result<usize> {
 /// What to sweep: a base vehicle, road and run, and the axes of the grid (first axis slowest).
 #[derive(Debug, Clone)]
 pub struct SweepSpec {
-    /// Base parameters that per cent and scale changes refer to.
-    pub params: BusParams,
+    /// The base vehicle: the parameters that per cent and scale changes refer to, and the
+    /// nonlinear settings that nonlinear axes change (the default: the linear model). Cases
+    /// whose settings are neutral run the linear model; the others run the nonlinear model
+    /// with the spec's solver (`auto`: dopri5).
+    pub vehicle: Vehicle,
     /// The road, fixed or regenerated per seed/class.
     pub road: RoadSource,
     /// Base run settings (speed is overridden by a speed axis).
@@ -209,7 +212,7 @@ impl SweepResult {
     /// The case at grid coordinates `coords`, if this result holds it.
     pub fn at(&self, coords: &[usize]) -> Option<&CaseResult> {
         let idx = grid_index(&self.axes, coords)?;
-        // By grid index: a chunk (run_sweep_cases) or the kept cases of a chunked sweep hold
+        // By grid index: a chunk (Sweep::cases) or the kept cases of a chunked sweep hold
         // only some of the grid.
         let k = self.cases.binary_search_by_key(&idx, |c| c.index).ok()?;
         self.cases.get(k)
@@ -273,63 +276,164 @@ pub struct SweepControl<'a> {
     pub cancel: Option<&'a AtomicBool>,
 }
 
-/// Run the sweep on a pool of exactly `threads` workers, calling `progress()` after each case.
+/// A sweep of a [`SweepSpec`] ready to run: the one way in for a grid of time-domain runs.
+/// Set the worker count ([`Sweep::threads`], default all cores), what the caller can do to
+/// the running sweep ([`Sweep::control`]) and the cases to run ([`Sweep::cases`], default the
+/// whole grid), then take the rows whole ([`Sweep::run`]), a chunk at a time
+/// ([`Sweep::chunked`]), as one table ([`Sweep::table`]) or over road realisations
+/// ([`Sweep::replicates`]). The rows are the same on any number of threads.
 ///
-/// A 2 × 2 grid of the paper's stiffness and damping changes (first axis slowest); the rows are
-/// the same on any number of threads:
+/// A 2 × 2 grid of the paper's stiffness and damping changes (first axis slowest):
 ///
 /// ```
-/// use busdyn_core::sweep::{Axis, RoadSource, SweepSpec, run_sweep};
+/// use busdyn_core::sweep::{Axis, RoadSource, Sweep, SweepSpec};
 /// use busdyn_core::{BusParams, RunConfig};
 ///
 /// let spec = SweepSpec {
-///     params: BusParams::ik301(),
+///     vehicle: BusParams::ik301().into(),
 ///     road: RoadSource::default_road(),
 ///     run: RunConfig::default(),
 ///     axes: vec![Axis::parse("stiffness=-50,50")?, Axis::parse("damping=-50,50")?],
 /// };
-/// let result = run_sweep(&spec, 2, None)?;
+/// let result = Sweep::new(&spec).threads(2).run()?;
 /// assert_eq!(result.cases.len(), 4);
 /// let aw = |i: usize, j: usize| result.at(&[i, j]).unwrap().metrics.comfort.as_ref().unwrap().aw;
 /// assert!(aw(1, 0) > aw(0, 0), "stiffer springs, rougher ride");
 /// assert_eq!(result.at(&[1, 0]).unwrap().params.c_ra, 1_200_000.0);
-/// assert_eq!(run_sweep(&spec, 1, None)?.columns(), result.columns());
+/// assert_eq!(Sweep::new(&spec).threads(1).run()?.columns(), result.columns());
 /// # Ok::<(), busdyn_core::BusdynError>(())
 /// ```
-pub fn run_sweep(
-    spec: &SweepSpec,
+#[derive(Clone)]
+pub struct Sweep<'a> {
+    spec: &'a SweepSpec,
     threads: usize,
-    progress: Option<&(dyn Fn() + Sync)>,
-) -> Result<SweepResult> {
-    run_sweep_with(
-        spec,
-        threads,
-        SweepControl {
-            progress,
-            cancel: None,
-        },
-    )
+    control: SweepControl<'a>,
+    cases: Option<std::ops::Range<usize>>,
 }
 
-/// Run the sweep on a pool of exactly `threads` workers under `control` (linear vehicle).
-pub fn run_sweep_with(
-    spec: &SweepSpec,
-    threads: usize,
-    control: SweepControl<'_>,
-) -> Result<SweepResult> {
-    run_nonlinear_sweep(spec, &Nonlinear::default(), threads, control)
-}
+impl<'a> Sweep<'a> {
+    /// The whole grid of `spec` on all cores (at most [`MAX_THREADS`]), with no progress
+    /// reports and no stop request.
+    pub fn new(spec: &'a SweepSpec) -> Self {
+        Self {
+            spec,
+            threads: crate::defaults::threads().min(MAX_THREADS),
+            control: SweepControl::default(),
+            cases: None,
+        }
+    }
 
-/// [`run_sweep_with`] for a vehicle with nonlinear settings `nonlinear` (the base that nonlinear
-/// axes change). Cases whose settings are neutral run the linear model; the others run the
-/// nonlinear model with the spec's solver (`auto`: dopri5).
-pub fn run_nonlinear_sweep(
-    spec: &SweepSpec,
-    nonlinear: &Nonlinear,
-    threads: usize,
-    control: SweepControl<'_>,
-) -> Result<SweepResult> {
-    run_sweep_cases(spec, nonlinear, None, threads, control)
+    /// Run on a pool of exactly `threads` workers (1 to [`MAX_THREADS`]; no more than there
+    /// are cases are started).
+    pub fn threads(mut self, threads: usize) -> Self {
+        self.threads = threads;
+        self
+    }
+
+    /// Report each finished case to, and take stop requests from, `control`.
+    pub fn control(mut self, control: SweepControl<'a>) -> Self {
+        self.control = control;
+        self
+    }
+
+    /// Run only the cases `cases` of the grid (grid order; for [`Sweep::replicates`], the grid
+    /// points): the rows are exactly those of the whole sweep (same `index` and values), so
+    /// chunks run on different machines and concatenated in order equal the whole sweep.
+    pub fn cases(mut self, cases: std::ops::Range<usize>) -> Self {
+        self.cases = Some(cases);
+        self
+    }
+
+    /// Run the cases and return their rows in grid order.
+    pub fn run(&self) -> Result<SweepResult> {
+        let spec = self.spec;
+        let plan = Plan::new(spec, self.threads, self.cases.clone())?;
+        let events = grid_has_nonlinear_cases(spec);
+        plan.run(spec, self.control, events, (0, plan.cases.len()))
+    }
+
+    /// Run the cases in consecutive chunks of `chunk_cases` cases, each handed to `sink` as soon
+    /// as it is done and dropped before the next starts: the memory a sweep holds is one
+    /// chunk's rows whatever the grid's size. The chunks, concatenated, are the sweep's rows
+    /// (same `index`, values and columns); an error in `sink` or in a case stops the sweep there.
+    pub fn chunked(
+        &self,
+        chunk_cases: usize,
+        sink: &mut dyn FnMut(SweepResult) -> Result<()>,
+    ) -> Result<()> {
+        let spec = self.spec;
+        if chunk_cases == 0 {
+            return Err(BusdynError::invalid(
+                "sweep chunk size",
+                chunk_cases,
+                "at least 1 case per chunk",
+            ));
+        }
+        let range = case_range(
+            self.cases.clone(),
+            grid_size(&spec.axes),
+            "sweep cases",
+            "case indices",
+        )?;
+        let events = grid_has_nonlinear_cases(spec);
+        // One plan (checks, worker pool, shared wheel inputs) for every chunk; only the cases
+        // and their roads are prepared per chunk.
+        let mut start = range.start;
+        let mut end = range.end.min(start + chunk_cases);
+        let mut plan = Plan::new(spec, self.threads, Some(start..end))?;
+        loop {
+            sink(plan.run(
+                spec,
+                self.control,
+                events,
+                (start - range.start, range.len()),
+            )?)?;
+            if end == range.end {
+                return Ok(());
+            }
+            start = end;
+            end = range.end.min(start + chunk_cases);
+            plan.load(spec, start..end)?;
+        }
+    }
+
+    /// The table ([`SweepResult::columns`]) of the cases, built chunk by chunk
+    /// ([`Sweep::chunked`]) so that only the table, about 0.4 kB a row, is ever held, not every
+    /// case's full result (about 3.3 kB while a sweep collects it).
+    pub fn table(&self) -> Result<Vec<(String, ColumnData)>> {
+        let n = self
+            .cases
+            .as_ref()
+            .map_or(grid_size(&self.spec.axes), |r| r.len());
+        crate::limits::check_memory(
+            "sweep table",
+            n as f64 * BYTES_PER_TABLE_ROW,
+            "write the rows as they come (busdyn sweep --out, or Python's busdyn.sweep(..., \
+             out=...) with Parquet parts), or split the grid",
+        )?;
+        let mut table: Vec<(String, ColumnData)> = Vec::new();
+        self.chunked(crate::defaults::SWEEP_CHUNK_CASES, &mut |part| {
+            append_columns(&mut table, part.columns());
+            Ok(())
+        })?;
+        Ok(table)
+    }
+
+    /// Run every grid point on `replicates` realisations of the spec's synthetic road (docs/
+    /// sweeps.md, "Replicates"); [`Sweep::cases`] picks grid points, and progress is one call
+    /// per grid point.
+    ///
+    /// Errors: fewer than 2 or more than [`MAX_REPLICATES`] replicates; a fixed (measured)
+    /// road, which has no seed to vary; a seed axis (the replicates vary the seed).
+    pub fn replicates(&self, replicates: usize) -> Result<ReplicateResult> {
+        replicates::run_replicate_points(
+            self.spec,
+            replicates,
+            self.cases.clone(),
+            self.threads,
+            self.control,
+        )
+    }
 }
 
 /// Grid-order index (first axis slowest) of the case at `coords` on `axes`, or `None` for
@@ -348,96 +452,9 @@ pub fn grid_size(axes: &[Axis]) -> usize {
     axes.iter().map(Axis::len).product()
 }
 
-/// [`run_nonlinear_sweep`] restricted to the cases `cases` (grid order, `None`: all): the
-/// rows are exactly those of the whole sweep (same `index` and values), so chunks run on
-/// different machines and concatenated in order equal the whole sweep.
-pub fn run_sweep_cases(
-    spec: &SweepSpec,
-    nonlinear: &Nonlinear,
-    cases: Option<std::ops::Range<usize>>,
-    threads: usize,
-    control: SweepControl<'_>,
-) -> Result<SweepResult> {
-    let plan = Plan::new(spec, nonlinear, threads, cases)?;
-    let events = grid_has_nonlinear_cases(spec, nonlinear);
-    plan.run(spec, control, events, (0, plan.cases.len()))
-}
-
-/// [`run_nonlinear_sweep`] over the cases `cases` (grid order; `None`: all) in consecutive
-/// chunks of `chunk_cases` cases, each handed to `sink` as soon as it is done and dropped
-/// before the next starts: the memory a sweep holds is one chunk's rows whatever the grid's
-/// size. The chunks, concatenated, are the sweep's rows (same `index`, values and columns); an
-/// error in `sink` or in a case stops the sweep there.
-pub fn run_sweep_chunked(
-    spec: &SweepSpec,
-    nonlinear: &Nonlinear,
-    cases: Option<std::ops::Range<usize>>,
-    threads: usize,
-    chunk_cases: usize,
-    control: SweepControl<'_>,
-    sink: &mut dyn FnMut(SweepResult) -> Result<()>,
-) -> Result<()> {
-    if chunk_cases == 0 {
-        return Err(BusdynError::invalid(
-            "sweep chunk size",
-            chunk_cases,
-            "at least 1 case per chunk",
-        ));
-    }
-    let range = case_range(cases, grid_size(&spec.axes), "sweep cases", "case indices")?;
-    let events = grid_has_nonlinear_cases(spec, nonlinear);
-    // One plan (checks, worker pool, shared wheel inputs) for every chunk; only the cases and
-    // their roads are prepared per chunk.
-    let mut start = range.start;
-    let mut end = range.end.min(start + chunk_cases);
-    let mut plan = Plan::new(spec, nonlinear, threads, Some(start..end))?;
-    loop {
-        sink(plan.run(spec, control, events, (start - range.start, range.len()))?)?;
-        if end == range.end {
-            return Ok(());
-        }
-        start = end;
-        end = range.end.min(start + chunk_cases);
-        plan.load(spec, nonlinear, start..end)?;
-    }
-}
-
 /// Memory one row of a sweep table holds, bytes (its numeric columns and the comfort label,
 /// with room to spare: a linear sweep's row has about 45 numbers).
 const BYTES_PER_TABLE_ROW: f64 = 1024.0;
-
-/// The table ([`SweepResult::columns`]) of the cases `cases` of the sweep (`None`: all), built
-/// chunk by chunk ([`run_sweep_chunked`]) so that only the table, about 0.4 kB a row, is ever
-/// held, not every case's full result (about 3.3 kB while a sweep collects it).
-pub fn run_sweep_table(
-    spec: &SweepSpec,
-    nonlinear: &Nonlinear,
-    cases: Option<std::ops::Range<usize>>,
-    threads: usize,
-    control: SweepControl<'_>,
-) -> Result<Vec<(String, ColumnData)>> {
-    let n = cases.as_ref().map_or(grid_size(&spec.axes), |r| r.len());
-    crate::limits::check_memory(
-        "sweep table",
-        n as f64 * BYTES_PER_TABLE_ROW,
-        "write the rows as they come (busdyn sweep --out, or Python's busdyn.sweep(..., out=...) \
-         with Parquet parts), or split the grid",
-    )?;
-    let mut table: Vec<(String, ColumnData)> = Vec::new();
-    run_sweep_chunked(
-        spec,
-        nonlinear,
-        cases,
-        threads,
-        crate::defaults::SWEEP_CHUNK_CASES,
-        control,
-        &mut |part| {
-            append_columns(&mut table, part.columns());
-            Ok(())
-        },
-    )?;
-    Ok(table)
-}
 
 /// Append the rows of `part` to the table `table` (empty: take `part` as it is); both have the
 /// same columns, as the chunks of one sweep do.
@@ -459,7 +476,8 @@ fn append_columns(table: &mut Vec<(String, ColumnData)>, part: Vec<(String, Colu
 /// Whether some case of the grid runs the nonlinear model: the base settings, changed by
 /// every combination of the nonlinear axes' values (the other axes cannot make a case
 /// nonlinear). A combination that cannot be applied is left to the case that uses it to report.
-pub(crate) fn grid_has_nonlinear_cases(spec: &SweepSpec, base: &Nonlinear) -> bool {
+pub(crate) fn grid_has_nonlinear_cases(spec: &SweepSpec) -> bool {
+    let base = &spec.vehicle.nonlinear;
     let axes: Vec<&Axis> = spec
         .axes
         .iter()
@@ -491,18 +509,17 @@ struct Plan {
 }
 
 impl Plan {
-    /// Validate `spec` and `nonlinear`, expand the grid and start a pool of `threads` workers
-    /// (no more than there are cases).
+    /// Validate `spec`, expand the grid and start a pool of `threads` workers (no more than
+    /// there are cases).
     fn new(
         spec: &SweepSpec,
-        nonlinear: &Nonlinear,
         threads: usize,
         range: Option<std::ops::Range<usize>>,
     ) -> Result<Self> {
-        Self::check(spec, nonlinear, threads)?;
+        Self::check(spec, threads)?;
         let range = case_range(range, grid_size(&spec.axes), "sweep cases", "case indices")?;
         let first = range.start;
-        let (cases, roads) = prepare(spec, nonlinear, range)?;
+        let (cases, roads) = prepare(spec, range)?;
         // More workers than cases would only start idle threads.
         let threads = threads.min(cases.len());
         let pool = rayon::ThreadPoolBuilder::new()
@@ -519,7 +536,10 @@ impl Plan {
         let shared_input = if varies_input(&spec.axes) {
             None
         } else {
-            Some(spec.run.sample_input(&roads[0], spec.params.wheelbase())?)
+            Some(
+                spec.run
+                    .sample_input(&roads[0], spec.vehicle.params.wheelbase())?,
+            )
         };
         Ok(Self {
             first,
@@ -532,16 +552,11 @@ impl Plan {
 
     /// Make the plan run the cases `range` (within the grid) instead, keeping its worker pool
     /// and the shared wheel inputs: the next chunk of a chunked sweep.
-    fn load(
-        &mut self,
-        spec: &SweepSpec,
-        nonlinear: &Nonlinear,
-        range: std::ops::Range<usize>,
-    ) -> Result<()> {
+    fn load(&mut self, spec: &SweepSpec, range: std::ops::Range<usize>) -> Result<()> {
         self.first = range.start;
         // The previous chunk's cases go first, so two chunks are never held at once.
         self.cases = Vec::new();
-        (self.cases, self.roads) = prepare(spec, nonlinear, range)?;
+        (self.cases, self.roads) = prepare(spec, range)?;
         Ok(())
     }
 
@@ -589,11 +604,11 @@ impl Plan {
     }
 
     /// The checks of a sweep that do not depend on which of its cases run.
-    fn check(spec: &SweepSpec, nonlinear: &Nonlinear, threads: usize) -> Result<()> {
+    fn check(spec: &SweepSpec, threads: usize) -> Result<()> {
         check_threads_and_axes(spec, threads)?;
         spec.run.validate()?;
-        spec.params.validate()?;
-        nonlinear.validate()?;
+        spec.vehicle.params.validate()?;
+        spec.vehicle.nonlinear.validate()?;
         check_distinct(&spec.axes)?;
         Ok(())
     }
@@ -762,11 +777,8 @@ fn describe_case(spec: &SweepSpec, coords: &[usize], e: BusdynError) -> BusdynEr
 }
 
 /// Expand the grid into cases and build the distinct roads they need.
-fn prepare(
-    spec: &SweepSpec,
-    base_nl: &Nonlinear,
-    range: std::ops::Range<usize>,
-) -> Result<(Vec<Case>, Vec<Profile>)> {
+fn prepare(spec: &SweepSpec, range: std::ops::Range<usize>) -> Result<(Vec<Case>, Vec<Profile>)> {
+    let (base, base_nl) = (&spec.vehicle.params, &spec.vehicle.nonlinear);
     let dims: Vec<usize> = spec.axes.iter().map(Axis::len).collect();
     let total: usize = dims
         .iter()
@@ -813,13 +825,13 @@ fn prepare(
             coords[j] = rem % dims[j];
             rem /= dims[j];
         }
-        let mut params = spec.params;
+        let mut params = *base;
         let mut nl = base_nl.clone();
         let mut run = spec.run;
         let (mut seed, mut class) = (None, None);
         for (a, &i) in spec.axes.iter().zip(&coords) {
             match (&a.target, &a.values) {
-                (Target::Params(_), _) => a.apply_params(i, &spec.params, &mut params)?,
+                (Target::Params(_), _) => a.apply_params(i, base, &mut params)?,
                 (Target::Nonlinear(_), _) => a
                     .apply_nonlinear(i, base_nl, &mut nl)
                     .map_err(|e| describe_case(spec, &coords, e))?,

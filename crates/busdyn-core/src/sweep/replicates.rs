@@ -20,7 +20,6 @@ use super::{
     Axis, CaseResult, METRICS, Plan, SweepControl, SweepResult, SweepSpec, Target, ValueMode,
 };
 use crate::error::{BusdynError, Result};
-use crate::nonlinear::Nonlinear;
 
 /// Most road realisations per grid point.
 pub const MAX_REPLICATES: usize = 10_000;
@@ -154,27 +153,11 @@ impl ReplicateResult {
     }
 }
 
-/// Run `spec` on `replicates` realisations of its synthetic road per grid point (vehicle with
-/// nonlinear settings `nonlinear`; the default is the linear model) on `threads` workers.
-///
-/// Errors: fewer than 2 or more than [`MAX_REPLICATES`] replicates; a fixed (measured) road,
-/// which has no seed to vary; a seed axis (the replicates vary the seed). Cancellation and
-/// progress (one call per grid point) as for [`super::run_sweep_with`].
-pub fn run_replicates(
+/// [`super::Sweep::replicates`]: `spec` on `replicates` realisations of its synthetic road per
+/// grid point, restricted to the grid points `points` (grid order, `None`: all), with the same
+/// rows as the whole study (chunks concatenated in order equal it).
+pub(super) fn run_replicate_points(
     spec: &SweepSpec,
-    nonlinear: &Nonlinear,
-    replicates: usize,
-    threads: usize,
-    control: SweepControl<'_>,
-) -> Result<ReplicateResult> {
-    run_replicate_points(spec, nonlinear, replicates, None, threads, control)
-}
-
-/// [`run_replicates`] restricted to the grid points `points` (grid order, `None`: all), with
-/// the same rows as the whole study (chunks concatenated in order equal it).
-pub fn run_replicate_points(
-    spec: &SweepSpec,
-    nonlinear: &Nonlinear,
     replicates: usize,
     points: Option<std::ops::Range<usize>>,
     threads: usize,
@@ -224,7 +207,6 @@ pub fn run_replicate_points(
     let p0 = points.start;
     let plan = Plan::new(
         &expanded,
-        nonlinear,
         threads,
         Some(p0 * replicates..points.end * replicates),
     )?;
@@ -284,7 +266,7 @@ pub fn run_replicate_points(
         first: SweepResult {
             axes: spec.axes.clone(),
             cases,
-            events: super::grid_has_nonlinear_cases(spec, nonlinear),
+            events: super::grid_has_nonlinear_cases(spec),
         },
         points,
     })

@@ -1,6 +1,6 @@
 //! The spectral sweep: the grid of a [`SweepSpec`] evaluated in the frequency domain, one
 //! eigen-decomposition and a few hundred frequencies per case ([`crate::freq::SpectralModel`])
-//! instead of a time history. Same axes, same grid order, same thread pool as [`super::run_sweep`];
+//! instead of a time history. Same axes, same grid order, same thread pool as [`super::Sweep`];
 //! the columns are what a stationary r.m.s. response defines (a_w, DLC, r.m.s. values). Crest
 //! factors, MTVV and VDV need the time domain and are absent ([`TIME_DOMAIN_ONLY_COLUMNS`]).
 //! See docs/frequency-domain.md, "Spectral sweeps".
@@ -236,12 +236,12 @@ fn prepare(spec: &SweepSpec) -> Result<Vec<Case>> {
             coords[j] = rem % dims[j];
             rem /= dims[j];
         }
-        let mut params = spec.params;
+        let mut params = spec.vehicle.params;
         let mut speed_kmh = spec.run.speed_kmh;
         let mut class = None;
         for (a, &i) in spec.axes.iter().zip(&coords) {
             match (&a.target, &a.values) {
-                (Target::Params(_), _) => a.apply_params(i, &spec.params, &mut params)?,
+                (Target::Params(_), _) => a.apply_params(i, &spec.vehicle.params, &mut params)?,
                 (Target::Speed, AxisValues::Numbers(v)) => speed_kmh = v[i],
                 (Target::Class, AxisValues::Classes(c)) => class = Some(c[i]),
                 _ => unreachable!("seed and nonlinear axes are refused above"),
@@ -280,7 +280,14 @@ pub fn run_spectral_sweep_on(
     let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
     super::check_threads_and_axes(spec, threads)?;
     grid.validate()?;
-    spec.params.validate()?;
+    spec.vehicle.params.validate()?;
+    if !spec.vehicle.is_linear() {
+        return Err(BusdynError::invalid(
+            "vehicle of a spectral sweep",
+            "nonlinear characteristics",
+            "the linear model (the spectral route is linear); use --method time",
+        ));
+    }
     check_distinct(&spec.axes)?;
     let road = spectral_road(&spec.road)?;
     road.validate()?;

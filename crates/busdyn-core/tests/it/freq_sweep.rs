@@ -11,13 +11,13 @@ use busdyn_core::road::{Iso8608, MovingAverageBandPass, RoadClass, RoadSpec};
 use busdyn_core::run::InitialState;
 use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::sweep::{
-    Axis, ColumnData, RoadSource, SweepControl, SweepSpec, run_spectral_sweep, run_sweep,
+    Axis, ColumnData, RoadSource, Sweep, SweepControl, SweepSpec, run_spectral_sweep,
 };
 use busdyn_core::{BusParams, RunConfig};
 
 fn spec(road: RoadSource, axes: Vec<Axis>) -> SweepSpec {
     SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road,
         run: RunConfig::default(),
         axes,
@@ -152,7 +152,7 @@ fn spectral_sweep_agrees_with_the_time_domain_sweep_on_long_roads() {
         initial: InitialState::Equilibrium,
         ..RunConfig::default()
     };
-    let td = run_sweep(&td_spec, 2, None).unwrap();
+    let td = Sweep::new(&td_spec).threads(2).run().unwrap();
     let sp = run_spectral_sweep(
         &spec(RoadSource::Synthetic(recipe.clone()), axes),
         2,

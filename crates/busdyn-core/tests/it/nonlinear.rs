@@ -434,15 +434,15 @@ fn linear_and_nonlinear_compared_on_the_default_road_and_the_pothole() {
 
 #[test]
 fn sweeps_vary_nonlinear_settings_through_the_same_solver_dispatch() {
-    use busdyn_core::sweep::{Axis, ColumnData, RoadSource, SweepSpec, run_nonlinear_sweep};
+    use busdyn_core::sweep::{Axis, ColumnData, RoadSource, Sweep, SweepSpec};
     let spec = SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: RoadSource::default_road(),
         run: RunConfig::default(),
         axes: vec![Axis::parse("rebound_ratio=1,3").unwrap()],
     };
     // Base: the linear vehicle. rebound_ratio 1 stays linear (exact solver), 3 is nonlinear.
-    let res = run_nonlinear_sweep(&spec, &Nonlinear::default(), 2, Default::default()).unwrap();
+    let res = Sweep::new(&spec).threads(2).run().unwrap();
     assert!(res.cases[0].nonlinear.is_none());
     let nl3 = res.cases[1].nonlinear.clone().unwrap();
     assert_eq!(
@@ -450,11 +450,11 @@ fn sweeps_vary_nonlinear_settings_through_the_same_solver_dispatch() {
         (3.0, 3.0)
     );
     let road = road::default_road();
-    let lin = simulate(&spec.params.into(), road, &spec.run).unwrap();
+    let lin = simulate(&spec.vehicle.params.into(), road, &spec.run).unwrap();
     let lm = RunMetrics::of_response(&lin.model, &lin.run, &lin.response).unwrap();
     let one = simulate(
         &Vehicle {
-            params: spec.params,
+            params: spec.vehicle.params,
             nonlinear: nl3.clone(),
         },
         road,
@@ -487,9 +487,7 @@ fn sweeps_vary_nonlinear_settings_through_the_same_solver_dispatch() {
         axes: vec![Axis::parse("front_bump_stop_gap_m=pct:-10,10").unwrap()],
         ..spec
     };
-    let e = run_nonlinear_sweep(&spec, &Nonlinear::default(), 1, Default::default())
-        .unwrap_err()
-        .to_string();
+    let e = Sweep::new(&spec).threads(1).run().unwrap_err().to_string();
     assert!(
         e.contains("front_bump_stop_gap_m") && e.contains("abs:"),
         "{e}"
@@ -499,9 +497,7 @@ fn sweeps_vary_nonlinear_settings_through_the_same_solver_dispatch() {
         axes: vec![Axis::parse("rebound_ratio=-1").unwrap()],
         ..spec
     };
-    let e = run_nonlinear_sweep(&spec, &Nonlinear::default(), 1, Default::default())
-        .unwrap_err()
-        .to_string();
+    let e = Sweep::new(&spec).threads(1).run().unwrap_err().to_string();
     assert!(
         e.contains("sweep case rebound_ratio = -1") && e.contains("rebound_ratio"),
         "{e}"

@@ -8,7 +8,7 @@ use busdyn_core::RunConfig;
 use busdyn_core::freq::modes;
 use busdyn_core::metrics::ComfortLabel;
 use busdyn_core::recommend::{Coordinate, DesignPoint, RecommendConfig, RecommendRule, recommend};
-use busdyn_core::sweep::{RoadSource, SweepSpec, paper_axes, run_sweep};
+use busdyn_core::sweep::{RoadSource, Sweep, SweepSpec, paper_axes};
 
 fn point(x: f64, aw: f64, dlc_f: f64, dlc_r: f64) -> DesignPoint {
     DesignPoint {
@@ -156,12 +156,12 @@ fn suspension_travel_and_cf_join_the_objectives_when_given() {
 #[test]
 fn papers_study_on_the_default_road_dlc_and_cf_verdict_matches_the_sweep() {
     let spec = SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: RoadSource::default_road(),
         run: RunConfig::default(),
         axes: paper_axes(5).unwrap(),
     };
-    let sweep = run_sweep(&spec, 2, None).unwrap();
+    let sweep = Sweep::new(&spec).threads(2).run().unwrap();
     let points: Vec<DesignPoint> = sweep.design_points().unwrap();
     let r = recommend(&points, &RecommendConfig::default()).unwrap();
     eprintln!("{}", r.summary);

@@ -2,12 +2,12 @@
 //! its parameters, grid order, and clear errors for bad axes.
 
 use busdyn_core::run_metrics::RunMetrics;
-use busdyn_core::sweep::{Axis, RoadSource, SweepSpec, paper_axes, run_sweep};
+use busdyn_core::sweep::{Axis, RoadSource, Sweep, SweepSpec, paper_axes};
 use busdyn_core::{BusParams, RunConfig, road, simulate};
 
 fn paper_spec() -> SweepSpec {
     SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: RoadSource::default_road(),
         run: RunConfig::default(),
         axes: paper_axes(5).unwrap(),
@@ -17,9 +17,9 @@ fn paper_spec() -> SweepSpec {
 #[test]
 fn results_are_identical_for_any_thread_count() {
     let spec = paper_spec();
-    let one = run_sweep(&spec, 1, None).unwrap();
+    let one = Sweep::new(&spec).threads(1).run().unwrap();
     for threads in [2, 3, 8] {
-        let many = run_sweep(&spec, threads, None).unwrap();
+        let many = Sweep::new(&spec).threads(threads).run().unwrap();
         assert_eq!(one.columns(), many.columns(), "{threads} threads");
     }
     assert_eq!(one.cases.len(), 25);
@@ -28,7 +28,7 @@ fn results_are_identical_for_any_thread_count() {
 #[test]
 fn each_case_equals_a_single_simulation_of_its_parameters() {
     let spec = paper_spec();
-    let res = run_sweep(&spec, 2, None).unwrap();
+    let res = Sweep::new(&spec).threads(2).run().unwrap();
     // Stiffness +50 %, damping -25 %: the grid puts stiffness first.
     let case = res.at(&[4, 1]).unwrap();
     let mut p = BusParams::ik301();
@@ -56,7 +56,7 @@ fn each_case_equals_a_single_simulation_of_its_parameters() {
 #[test]
 fn paper_trends_hold_on_the_default_road() {
     // The paper (Tables 4, 6, 7): a_w and DLC rise with stiffness; CF falls with damping.
-    let res = run_sweep(&paper_spec(), 2, None).unwrap();
+    let res = Sweep::new(&paper_spec()).threads(2).run().unwrap();
     let aw = |i, j| {
         res.at(&[i, j])
             .unwrap()
@@ -83,7 +83,7 @@ fn seed_and_speed_axes_and_absolute_values() {
         ],
         ..paper_spec()
     };
-    let res = run_sweep(&spec, 2, None).unwrap();
+    let res = Sweep::new(&spec).threads(2).run().unwrap();
     assert_eq!(res.cases.len(), 8);
     assert_eq!(res.cases[0].seed, Some(1));
     assert_eq!(res.cases[7].seed, Some(2));
@@ -119,11 +119,17 @@ fn bad_axes_and_threads_are_rejected_clearly() {
         axes: vec![Axis::parse("c_fa=abs:-5").unwrap()],
         ..paper_spec()
     };
-    let e = run_sweep(&spec, 1, None).unwrap_err().to_string();
+    let e = Sweep::new(&spec).threads(1).run().unwrap_err().to_string();
     assert!(e.contains("c_fa_n_m = -5") && e.contains("positive"), "{e}");
-    let e = run_sweep(&paper_spec(), 0, None).unwrap_err().to_string();
+    let e = Sweep::new(&paper_spec())
+        .threads(0)
+        .run()
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("threads") && e.contains("1 to 1024"), "{e}");
-    let e = run_sweep(&paper_spec(), 30_000, None)
+    let e = Sweep::new(&paper_spec())
+        .threads(30_000)
+        .run()
         .unwrap_err()
         .to_string();
     assert!(e.contains("30000") && e.contains("1 to 1024"), "{e}");
@@ -137,7 +143,7 @@ fn bad_axes_and_threads_are_rejected_clearly() {
             axes: vec![Axis::parse(a).unwrap(), Axis::parse(b).unwrap()],
             ..paper_spec()
         };
-        let e = run_sweep(&spec, 1, None).unwrap_err().to_string();
+        let e = Sweep::new(&spec).threads(1).run().unwrap_err().to_string();
         assert!(e.contains("change different things"), "{a} {b}: {e}");
     }
     let fixed = SweepSpec {
@@ -146,7 +152,9 @@ fn bad_axes_and_threads_are_rejected_clearly() {
         ..paper_spec()
     };
     assert!(
-        run_sweep(&fixed, 1, None)
+        Sweep::new(&fixed)
+            .threads(1)
+            .run()
             .unwrap_err()
             .to_string()
             .contains("synthetic road")
@@ -162,7 +170,9 @@ fn absolute_axes_name_their_unit() {
         ],
         ..paper_spec()
     };
-    let names: Vec<String> = run_sweep(&spec, 2, None)
+    let names: Vec<String> = Sweep::new(&spec)
+        .threads(2)
+        .run()
         .unwrap()
         .columns()
         .into_iter()
@@ -195,7 +205,7 @@ fn grid_ranges_are_inclusive() {
 #[test]
 fn result_columns_hold_the_metrics_they_name() {
     // Every metric column against the field of the case's RunMetrics it claims to be.
-    let res = run_sweep(&paper_spec(), 2, None).unwrap();
+    let res = Sweep::new(&paper_spec()).threads(2).run().unwrap();
     let cols = res.columns();
     let col = |name: &str| match &cols
         .iter()
@@ -294,7 +304,7 @@ fn axis_value_errors_say_what_form_the_axis_takes() {
 #[test]
 fn metric_table_names_each_column_once_and_in_csv_order() {
     use busdyn_core::sweep::{METRICS, heat_maps};
-    let res = run_sweep(&paper_spec(), 2, None).unwrap();
+    let res = Sweep::new(&paper_spec()).threads(2).run().unwrap();
     let names: Vec<String> = res.columns().into_iter().map(|(n, _)| n).collect();
     let metric_cols: Vec<&str> = names
         .iter()
@@ -310,7 +320,7 @@ fn metric_table_names_each_column_once_and_in_csv_order() {
 #[test]
 fn paper_grid_slices_are_the_lines_through_nominal() {
     use busdyn_core::sweep::PaperGrid;
-    let res = run_sweep(&paper_spec(), 2, None).unwrap();
+    let res = Sweep::new(&paper_spec()).threads(2).run().unwrap();
     let g = PaperGrid::of(&res).unwrap();
     assert!(g.is_paper());
     assert_eq!(g.nominal(), Some((2, 2)));
@@ -350,7 +360,7 @@ fn paper_grid_slices_are_the_lines_through_nominal() {
         ],
         ..paper_spec()
     };
-    let res = run_sweep(&spec, 1, None).unwrap();
+    let res = Sweep::new(&spec).threads(1).run().unwrap();
     let g = PaperGrid::of(&res).unwrap();
     assert!(!g.is_paper() && g.slices().is_none());
 }

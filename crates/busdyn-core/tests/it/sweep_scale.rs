@@ -4,9 +4,7 @@
 use busdyn_core::road::{RoadClass, RoadSpec};
 use busdyn_core::run_metrics::RunMetrics;
 use busdyn_core::solver::SolverKind;
-use busdyn_core::sweep::{
-    Axis, RoadSource, SweepControl, SweepSpec, replicate_seed, run_replicates, run_sweep,
-};
+use busdyn_core::sweep::{Axis, RoadSource, Sweep, SweepSpec, replicate_seed};
 use busdyn_core::{BusParams, RunConfig, simulate};
 
 fn json(m: &RunMetrics) -> String {
@@ -42,12 +40,12 @@ fn streamed_case_metrics_equal_the_full_simulation_bit_for_bit() {
         (RoadSpec::default_road(), eq, "m_d=-20,20"),
     ] {
         let spec = SweepSpec {
-            params: BusParams::ik301(),
+            vehicle: BusParams::ik301().into(),
             road: RoadSource::Synthetic(road.clone()),
             run,
             axes: vec![Axis::parse(vary).unwrap()],
         };
-        let res = run_sweep(&spec, 2, None).unwrap();
+        let res = Sweep::new(&spec).threads(2).run().unwrap();
         let profile = spec.road.build(None, None).unwrap();
         for case in &res.cases {
             let mut r = run;
@@ -68,7 +66,7 @@ fn small_spec(seed: u64) -> SweepSpec {
     let mut road = RoadSpec::default_road();
     road.iso.seed = seed;
     SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: RoadSource::Synthetic(road),
         run: RunConfig {
             duration_s: 4.0,
@@ -83,22 +81,15 @@ fn replicates_are_deterministic_for_any_thread_count_and_start_at_the_plain_swee
     // Seed 7, not the default road's 2021: the plain sweep on the default road uses the shipped
     // profile, which matches its recipe rebuilt from seed 2021 only to about 1e-12.
     let spec = small_spec(7);
-    let one = run_replicates(&spec, &Default::default(), 5, 1, SweepControl::default()).unwrap();
+    let one = Sweep::new(&spec).threads(1).replicates(5).unwrap();
     for threads in [2, 3] {
-        let many = run_replicates(
-            &spec,
-            &Default::default(),
-            5,
-            threads,
-            SweepControl::default(),
-        )
-        .unwrap();
+        let many = Sweep::new(&spec).threads(threads).replicates(5).unwrap();
         assert_eq!(one.columns(), many.columns(), "{threads} threads");
     }
     assert_eq!(one.seeds[0], 7);
     assert_eq!(one.seeds[3], replicate_seed(7, 3));
     // Replicate 0 is the plain sweep on the road's own seed.
-    let plain = run_sweep(&spec, 2, None).unwrap();
+    let plain = Sweep::new(&spec).threads(2).run().unwrap();
     assert_eq!(one.first.columns(), plain.columns());
     let names: Vec<String> = one.columns().into_iter().map(|c| c.0).collect();
     for n in [
@@ -114,7 +105,7 @@ fn replicates_are_deterministic_for_any_thread_count_and_start_at_the_plain_swee
         .seeds
         .iter()
         .map(|&s| {
-            let r = run_sweep(&small_spec(s), 1, None).unwrap();
+            let r = Sweep::new(&small_spec(s)).threads(1).run().unwrap();
             r.cases[1].metrics.comfort.as_ref().unwrap().aw
         })
         .collect();
@@ -130,7 +121,9 @@ fn replicates_are_deterministic_for_any_thread_count_and_start_at_the_plain_swee
 fn replicates_are_refused_clearly() {
     let spec = small_spec(1);
     let err = |spec: &SweepSpec, n| {
-        run_replicates(spec, &Default::default(), n, 1, SweepControl::default())
+        Sweep::new(spec)
+            .threads(1)
+            .replicates(n)
             .unwrap_err()
             .to_string()
     };
@@ -164,25 +157,17 @@ fn the_95_percent_interval_covers_the_long_run_mean_at_the_expected_rate() {
         s.axes = vec![Axis::parse("stiffness=0").unwrap()];
         s
     };
-    let reference = run_replicates(
-        &nominal(small_spec(900_001)),
-        &Default::default(),
-        600,
-        2,
-        SweepControl::default(),
-    )
-    .unwrap();
+    let reference = Sweep::new(&nominal(small_spec(900_001)))
+        .threads(2)
+        .replicates(600)
+        .unwrap();
     let truth = reference.points[0].metric("dlc_front").unwrap().mean;
     let covered = (1..=40u64)
         .filter(|&base| {
-            let r = run_replicates(
-                &nominal(small_spec(base)),
-                &Default::default(),
-                8,
-                2,
-                SweepControl::default(),
-            )
-            .unwrap();
+            let r = Sweep::new(&nominal(small_spec(base)))
+                .threads(2)
+                .replicates(8)
+                .unwrap();
             let s = r.points[0].metric("dlc_front").unwrap();
             s.ci95_lo <= truth && truth <= s.ci95_hi
         })
@@ -197,11 +182,7 @@ fn the_95_percent_interval_covers_the_long_run_mean_at_the_expected_rate() {
 /// heat maps read.
 #[test]
 fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need() {
-    use busdyn_core::nonlinear::Nonlinear;
-    use busdyn_core::sweep::{
-        ColumnData, PaperGrid, ROWS_SHOWN, SweepDigest, heat_maps, run_sweep_cases,
-        run_sweep_chunked, run_sweep_table,
-    };
+    use busdyn_core::sweep::{ColumnData, PaperGrid, ROWS_SHOWN, Sweep, SweepDigest, heat_maps};
     let concat = |parts: &[Vec<(String, ColumnData)>]| {
         let mut all = parts[0].clone();
         for p in &parts[1..] {
@@ -221,7 +202,7 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
         ..RunConfig::default()
     };
     let spec = |axes: &[&str]| SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: BusParams::ik301().into(),
         road: RoadSource::Synthetic(RoadSpec::default_road()),
         run,
         axes: axes.iter().map(|a| Axis::parse(a).unwrap()).collect(),
@@ -230,24 +211,17 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
     let nonlinear_grid = spec(&["rebound_ratio=1,2,3", "stiffness=-20,0,20"]);
     let paper_grid = spec(&["stiffness=-50:50:7", "damping=-50:50:5"]);
     for (s, chunk) in [(&nonlinear_grid, 4), (&paper_grid, 1), (&paper_grid, 10)] {
-        let whole =
-            run_sweep_cases(s, &Nonlinear::default(), None, 2, SweepControl::default()).unwrap();
+        let whole = Sweep::new(s).threads(2).run().unwrap();
         let mut parts = Vec::new();
         let mut digest = SweepDigest::new(&s.axes, true);
-        run_sweep_chunked(
-            s,
-            &Nonlinear::default(),
-            None,
-            2,
-            chunk,
-            SweepControl::default(),
-            &mut |part| {
+        Sweep::new(s)
+            .threads(2)
+            .chunked(chunk, &mut |part| {
                 parts.push(part.columns());
                 digest.take(part);
                 Ok(())
-            },
-        )
-        .unwrap();
+            })
+            .unwrap();
         assert_eq!(concat(&parts), whole.columns(), "chunks of {chunk}");
         assert_eq!(digest.total(), whole.cases.len());
         let kept = digest.kept();
@@ -272,71 +246,51 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
         }
     }
     // A range of the grid in chunks (Python's and Dask's path) is that range of the sweep.
-    let part = run_sweep_cases(
-        &paper_grid,
-        &Nonlinear::default(),
-        Some(3..17),
-        2,
-        SweepControl::default(),
-    )
-    .unwrap()
-    .columns();
+    let part = Sweep::new(&paper_grid)
+        .threads(2)
+        .cases(3..17)
+        .run()
+        .unwrap()
+        .columns();
     let mut pieces = Vec::new();
-    run_sweep_chunked(
-        &paper_grid,
-        &Nonlinear::default(),
-        Some(3..17),
-        1,
-        4,
-        SweepControl::default(),
-        &mut |p| {
+    Sweep::new(&paper_grid)
+        .threads(1)
+        .cases(3..17)
+        .chunked(4, &mut |p| {
             assert!(p.cases.len() <= 4 && p.cases[0].index >= 3);
             pieces.push(p.columns());
             Ok(())
-        },
-    )
-    .unwrap();
+        })
+        .unwrap();
     assert_eq!((pieces.len(), concat(&pieces)), (4, part.clone()));
-    let table = run_sweep_table(
-        &paper_grid,
-        &Nonlinear::default(),
-        Some(3..17),
-        2,
-        SweepControl::default(),
-    )
-    .unwrap();
+    let table = Sweep::new(&paper_grid)
+        .threads(2)
+        .cases(3..17)
+        .table()
+        .unwrap();
     assert_eq!(table, part);
     for bad in [5..5, 30..40] {
-        let e = run_sweep_table(
-            &paper_grid,
-            &Nonlinear::default(),
-            Some(bad),
-            1,
-            SweepControl::default(),
-        )
-        .unwrap_err()
-        .to_string();
+        let e = Sweep::new(&paper_grid)
+            .threads(1)
+            .cases(bad)
+            .table()
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("sweep cases") && e.contains("0..35"), "{e}");
     }
     // A nonlinear case in the last chunk only: the event columns are in the first chunk.
     let first_chunk_names: Vec<String> = {
         let mut names = Vec::new();
-        run_sweep_chunked(
-            &nonlinear_grid,
-            &Nonlinear::default(),
-            None,
-            1,
-            3,
-            SweepControl::default(),
-            &mut |part| {
+        Sweep::new(&nonlinear_grid)
+            .threads(1)
+            .chunked(3, &mut |part| {
                 if names.is_empty() {
                     assert!(part.cases.iter().all(|c| c.metrics.events.is_none()));
                     names = part.columns().into_iter().map(|(n, _)| n).collect();
                 }
                 Ok(())
-            },
-        )
-        .unwrap();
+            })
+            .unwrap();
         names
     };
     assert!(
@@ -346,33 +300,21 @@ fn chunks_concatenate_to_the_whole_sweep_and_the_digest_keeps_what_tables_need()
     );
     // A sink's error stops the sweep and comes back as it is.
     let mut calls = 0;
-    let e = run_sweep_chunked(
-        &paper_grid,
-        &Nonlinear::default(),
-        None,
-        1,
-        5,
-        SweepControl::default(),
-        &mut |_| {
+    let e = Sweep::new(&paper_grid)
+        .threads(1)
+        .chunked(5, &mut |_| {
             calls += 1;
             Err(busdyn_core::BusdynError::invalid("sink", "full", "room"))
-        },
-    )
-    .unwrap_err();
+        })
+        .unwrap_err();
     assert_eq!((calls, e.to_string().contains("sink")), (1, true));
     assert!(
-        run_sweep_chunked(
-            &paper_grid,
-            &Nonlinear::default(),
-            None,
-            1,
-            0,
-            SweepControl::default(),
-            &mut |_| Ok(())
-        )
-        .unwrap_err()
-        .to_string()
-        .contains("chunk")
+        Sweep::new(&paper_grid)
+            .threads(1)
+            .chunked(0, &mut |_| Ok(()))
+            .unwrap_err()
+            .to_string()
+            .contains("chunk")
     );
 }
 
