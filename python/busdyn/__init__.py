@@ -23,6 +23,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from ._api import Record, simulate, sweep, validate
+from ._run import Run
 from ._dask import SweepChunkError
 from ._assess import assess, assess_example
 from ._freq import fit_road, frf, modes, recommend, spectral
@@ -99,6 +100,7 @@ __all__ = [
     "ParameterError",
     "Params",
     "Record",
+    "Run",
     "ReportSummary",
     "Road",
     "RoadTooShortError",

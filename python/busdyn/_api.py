@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 from . import _core
 from ._errors import ParameterError
 from ._road import Road, core_of
+from ._run import Run, run_of
 
 _D = _core.DEFAULTS
 
@@ -52,13 +53,16 @@ def simulate(
     atol: float = _D["atol"],
     front_start: float | None = None,
     nonlinear: NonlinearLike = None,
+    run: Run | None = None,
 ) -> _core.Simulation:
     """Simulate the bus: ``params`` (IK-301 if None; a dict is a set of overrides on IK-301) on
     ``road`` (the default road if None) at ``speed_kmh`` for ``duration`` s with output step
     ``dt`` s, solver ``"exact"``, ``"rk4"`` (with ``substeps``) or ``"dopri5"`` (with ``rtol``,
     ``atol``), initial state ``"equilibrium"`` (default: at rest on the road under the wheels,
     moving with its mean grade) or ``"zero"`` (the paper's), front wheel at ``front_start`` m
-    (default: rear wheel on the profile's first point). Releases the GIL.
+    (default: rear wheel on the profile's first point). Releases the GIL. ``run=`` (a
+    :class:`busdyn.Run`) gives all of these run settings in one value instead; a keyword that
+    contradicts it is an error.
 
     ``nonlinear`` (a dict shaped like a parameter file's ``[nonlinear]`` table, see
     :func:`busdyn.load_vehicle`) gives the bus tyre lift-off, asymmetric or tabulated dampers,
@@ -73,20 +77,19 @@ def simulate(
     >>> round(run.metrics()["comfort"]["aw"], 3)
     0.268
     """
-    return _core.simulate(
-        params,
-        core_of(road),
-        speed_kmh,
-        duration,
-        dt,
-        solver,
-        initial,
-        substeps,
-        rtol,
-        atol,
-        front_start,
-        nonlinear,
+    settings = run_of(
+        run,
+        speed_kmh=speed_kmh,
+        duration=duration,
+        dt=dt,
+        solver=solver,
+        initial=initial,
+        substeps=substeps,
+        rtol=rtol,
+        atol=atol,
+        front_start=front_start,
     )
+    return _core.simulate(params, core_of(road), settings, nonlinear)
 
 
 @overload
@@ -112,6 +115,7 @@ def sweep(
     client: Any | None = None,
     chunk_size: int | None = None,
     out: None = None,
+    run: Run | None = None,
 ) -> dict[str, NDArray[Any]]: ...
 
 
@@ -138,6 +142,7 @@ def sweep(
     client: Any | None = None,
     chunk_size: int | None = None,
     out: str | os.PathLike[str],
+    run: Run | None = None,
 ) -> Path: ...
 
 
@@ -163,6 +168,7 @@ def sweep(
     client: Any | None = None,
     chunk_size: int | None = None,
     out: str | os.PathLike[str] | None = None,
+    run: Run | None = None,
 ) -> dict[str, NDArray[Any]] | Path:
     """Run a sweep and return its table as ``{column: numpy array}`` (numbers as float64,
     labels as str), in the CLI's ``busdyn sweep --out`` column order; ``pandas.DataFrame(result)``
@@ -176,7 +182,7 @@ def sweep(
     change the ``nonlinear`` table, whose runs add event columns), ``speed_kmh``, ``seed``,
     ``class``. VALUES: ``-50,0,50`` or ``-50:50:5`` (per cent; prefix ``scale:`` for factors or
     ``abs:`` for SI values), or a list of numbers, or class letters. The other arguments are
-    those of :func:`simulate` (the base case); ``threads`` workers (default: all cores). The rows
+    those of :func:`simulate` (the base case, or ``run=``); ``threads`` workers (default: all cores). The rows
     do not depend on the thread count. Releases the GIL; Ctrl-C raises KeyboardInterrupt.
 
     >>> grid = sweep(steps=3, threads=2)
@@ -197,6 +203,18 @@ def sweep(
     rows as Parquet partitions into that folder (pyarrow) and returns its path instead of the
     table (``pyarrow.parquet.read_table(dir)`` reads it back in grid order).
     """
+    settings = run_of(
+        run,
+        speed_kmh=speed_kmh,
+        duration=duration,
+        dt=dt,
+        solver=solver,
+        initial=initial,
+        substeps=substeps,
+        rtol=rtol,
+        atol=atol,
+        front_start=front_start,
+    )
     if _core.sweep_method(method) == "spectral":
         if nonlinear is not None or replicates is not None or client is not None or out is not None:
             err = ParameterError(
@@ -206,24 +224,8 @@ def sweep(
             )
             err.key, err.value, err.allowed = "method", "spectral", 'method="time"'
             raise err
-        return _core.spectral_sweep(vary, params, core_of(road), speed_kmh, steps, threads)
-    args = (
-        vary,
-        params,
-        core_of(road),
-        speed_kmh,
-        duration,
-        dt,
-        solver,
-        initial,
-        steps,
-        threads,
-        substeps,
-        rtol,
-        atol,
-        front_start,
-        nonlinear,
-    )
+        return _core.spectral_sweep(vary, params, core_of(road), settings.speed_kmh, steps, threads)
+    args = (vary, params, core_of(road), settings, steps, threads, nonlinear)
     if client is None and out is None:
         if chunk_size is not None:
             raise ParameterError(
@@ -251,6 +253,7 @@ def validate(
     rtol: float = _D["rtol"],
     atol: float = _D["atol"],
     front_start: float | None = None,
+    run: Run | None = None,
 ) -> dict[str, Any]:
     """Measured records next to a simulation of the same run (the paper's Table 3): simulate as
     :func:`simulate` does, then for each record the statistics (max, min, mean, dispersion,
@@ -265,17 +268,16 @@ def validate(
     >>> v["records"][0]["difference"]["rms"], v["records"][0]["resampling"]
     (0.0, None)
     """
-    return _core.validate(
-        records,
-        params,
-        core_of(road),
-        speed_kmh,
-        duration,
-        dt,
-        solver,
-        initial,
-        substeps,
-        rtol,
-        atol,
-        front_start,
+    settings = run_of(
+        run,
+        speed_kmh=speed_kmh,
+        duration=duration,
+        dt=dt,
+        solver=solver,
+        initial=initial,
+        substeps=substeps,
+        rtol=rtol,
+        atol=atol,
+        front_start=front_start,
     )
+    return _core.validate(records, params, core_of(road), settings)

@@ -86,7 +86,7 @@ def chunks(total: int, size: int) -> list[tuple[int, int]]:
 
 def run_chunk(args: tuple[Any, ...], replicates: int | None, cases: tuple[int, int]) -> Columns:
     """One chunk through the native sweep (what a Dask worker runs)."""
-    # args is the native sweep's 14 positional arguments (busdyn.sweep builds them).
+    # args is the native sweep's 7 positional arguments (busdyn.sweep builds them).
     native: Any = _core.sweep
     columns: Columns = native(*args, replicates=replicates, cases=cases)
     return columns

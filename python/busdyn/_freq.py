@@ -14,6 +14,7 @@ import numpy as np
 from . import _core
 from ._api import ParamsLike, Vary
 from ._road import Road, core_of
+from ._run import Run, run_of
 
 _D = _core.DEFAULTS
 
@@ -146,6 +147,7 @@ def recommend(
     dt: float = _D["dt_s"],
     solver: str = _D["solver"],
     initial: str = _D["initial"],
+    run: Run | None = None,
 ) -> dict[str, Any]:
     """The recommended design over a stiffness x damping grid (default: the paper's +-50 % in 5
     steps on the default road; ``busdyn recommend --json``): every design with its flags, the
@@ -167,10 +169,8 @@ def recommend(
             require_road_friendly,
             travel,
             threads,
-            speed_kmh,
-            duration,
-            dt,
-            solver,
-            initial,
+            run_of(
+                run, speed_kmh=speed_kmh, duration=duration, dt=dt, solver=solver, initial=initial
+            ),
         )
     )

@@ -12,6 +12,7 @@ from typing import Any, TypedDict
 from . import _core
 from ._api import ParamsLike, Vary
 from ._road import Road, core_of
+from ._run import Run, run_of
 
 _D = _core.DEFAULTS
 
@@ -46,12 +47,13 @@ def report(
     rtol: float = _D["rtol"],
     atol: float = _D["atol"],
     front_start: float | None = None,
+    run: Run | None = None,
 ) -> ReportSummary:
     """Write the study report to ``path`` (HTML5) and return what it holds.
 
     The options are those of :func:`busdyn.sweep` (``vary`` or ``steps`` choose the grid; the
     paper's 5 x 5 stiffness x damping study by default) and the base run of
-    :func:`busdyn.simulate`. Releases the GIL; Ctrl-C raises KeyboardInterrupt.
+    :func:`busdyn.simulate` (its keywords, or ``run=`` a :class:`busdyn.Run`). Releases the GIL; Ctrl-C raises KeyboardInterrupt.
 
     >>> import tempfile, pathlib
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "study.html"
@@ -61,14 +63,26 @@ def report(
     >>> out.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
     True
     """
+    settings = run_of(
+        run,
+        speed_kmh=speed_kmh,
+        duration=duration,
+        dt=dt,
+        solver=solver,
+        initial=initial,
+        substeps=substeps,
+        rtol=rtol,
+        atol=atol,
+        front_start=front_start,
+    )
     args: list[str] = [repr(os.fspath(path))]
     given: dict[str, Any] = {
         "vary": vary,
         "steps": steps,
-        "speed_kmh": speed_kmh,
-        "duration": duration,
-        "dt": dt,
-        "solver": solver,
+        "speed_kmh": settings.speed_kmh,
+        "duration": settings.duration,
+        "dt": settings.dt,
+        "solver": settings.solver,
         "threads": threads,
     }
     args += [f"{k}={v!r}" for k, v in given.items() if v is not None]
@@ -83,16 +97,8 @@ def report(
         vary,
         params,
         core_of(road),
-        speed_kmh,
-        duration,
-        dt,
-        solver,
-        initial,
+        settings,
         steps,
         threads,
-        substeps,
-        rtol,
-        atol,
-        front_start,
     )
     return result

@@ -232,7 +232,7 @@ pub fn spectral_sweep<'py>(
 /// The recommendation over the grid (what `busdyn recommend --json` writes). `run` carries the
 /// time-domain settings (`busdyn.recommend` builds it like `simulate`'s).
 #[pyfunction]
-#[pyo3(signature = (params, road, method, vary, steps, dlc_tolerance_pct, require_road_friendly, travel, threads, speed_kmh, duration, dt, solver, initial))]
+#[pyo3(signature = (params, road, method, vary, steps, dlc_tolerance_pct, require_road_friendly, travel, threads, run))]
 #[allow(clippy::too_many_arguments)]
 pub fn recommend<'py>(
     py: Python<'py>,
@@ -245,11 +245,7 @@ pub fn recommend<'py>(
     require_road_friendly: bool,
     travel: bool,
     threads: Option<&Bound<'py, PyAny>>,
-    speed_kmh: f64,
-    duration: f64,
-    dt: f64,
-    solver: &str,
-    initial: &str,
+    run: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let method: SweepMethod = method.parse().py()?;
     if travel && method == SweepMethod::Time {
@@ -262,18 +258,7 @@ pub fn recommend<'py>(
     let threads = threads_of(threads)?;
     let params: BusParams = PyParams::from_arg(params)?;
     let road = PyRoad::from_arg(road);
-    let one = pyo3::types::PyInt::new(py, 1);
-    let run = crate::simulate::run_config(
-        speed_kmh,
-        duration,
-        dt,
-        solver,
-        initial,
-        one.as_any(),
-        busdyn_core::defaults::RTOL,
-        busdyn_core::defaults::ATOL,
-        None,
-    )?;
+    let run = crate::run::run_of(run)?;
     let spec = SweepSpec {
         vehicle: params.into(),
         road: road.sweep_source(),

@@ -16,6 +16,7 @@ mod nonlinear;
 mod params;
 mod report;
 mod road;
+mod run;
 mod simulate;
 mod sweep;
 mod validate;
@@ -85,6 +86,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyModel>()?;
     m.add_class::<simulate::PySimulation>()?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(run::check_run, m)?)?;
     metrics::register(m)?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_axis_names, m)?)?;

@@ -12,14 +12,13 @@ use pyo3::types::PyDict;
 use crate::convert::{CoreResult, int_in, interruptible};
 use crate::params::PyParams;
 use crate::road::PyRoad;
-use crate::simulate::run_config;
 use crate::sweep::axes_from;
 
 /// Build the report (every argument explicit; `busdyn.report` has the defaults and the
 /// documentation), write it to `path` and return `{path, bytes, sweep_cases, figures, tables,
 /// warnings}`. Releases the GIL; Ctrl-C stops it with `KeyboardInterrupt`.
 #[pyfunction]
-#[pyo3(signature = (path, command, vary, params, road, speed_kmh, duration, dt, solver, initial, steps, threads, substeps, rtol, atol, front_start))]
+#[pyo3(signature = (path, command, vary, params, road, run, steps, threads))]
 #[allow(clippy::too_many_arguments)]
 pub fn report<'py>(
     py: Python<'py>,
@@ -28,17 +27,9 @@ pub fn report<'py>(
     vary: Option<&Bound<'py, PyAny>>,
     params: Option<&Bound<'py, PyAny>>,
     road: Option<&Bound<'py, PyRoad>>,
-    speed_kmh: f64,
-    duration: f64,
-    dt: f64,
-    solver: &str,
-    initial: &str,
+    run: &Bound<'py, PyAny>,
     steps: Option<&Bound<'py, PyAny>>,
     threads: Option<&Bound<'py, PyAny>>,
-    substeps: &Bound<'py, PyAny>,
-    rtol: f64,
-    atol: f64,
-    front_start: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let threads = match threads.filter(|t| !t.is_none()) {
         None => resolve_threads(None).py()?,
@@ -48,17 +39,7 @@ pub fn report<'py>(
     let study = Study {
         params: PyParams::from_arg(params)?,
         road: PyRoad::from_arg(road),
-        run: run_config(
-            speed_kmh,
-            duration,
-            dt,
-            solver,
-            initial,
-            substeps,
-            rtol,
-            atol,
-            front_start,
-        )?,
+        run: crate::run::run_of(run)?,
         axes: axes_from(vary, steps)?,
         threads,
     };

@@ -6,88 +6,35 @@ use std::sync::OnceLock;
 
 use busdyn_core::model::NQ;
 use busdyn_core::run::NonlinearSummary;
-use busdyn_core::run::{InitialState, Integrated, Simulation};
+use busdyn_core::run::{Integrated, Simulation};
 use busdyn_core::run_metrics::RunMetrics;
-use busdyn_core::solver::{SolverConfig, SolverKind};
-use busdyn_core::{RunConfig, Vehicle, integrate};
+use busdyn_core::{Vehicle, integrate};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::convert::{CoreResult, array1, core_err, int_in, stack_columns};
+use crate::convert::{CoreResult, array1, core_err, stack_columns};
 use crate::model::PyModel;
 use crate::params::PyParams;
 use crate::road::PyRoad;
 
-/// The run settings of `simulate` as a core [`RunConfig`] (validated).
-#[allow(clippy::too_many_arguments)]
-pub fn run_config(
-    speed_kmh: f64,
-    duration: f64,
-    dt: f64,
-    solver: &str,
-    initial: &str,
-    substeps: &Bound<'_, PyAny>,
-    rtol: f64,
-    atol: f64,
-    front_start: Option<f64>,
-) -> PyResult<RunConfig> {
-    let kind: SolverKind = solver.parse().py()?;
-    let initial: InitialState = initial.parse().py()?;
-    let substeps = int_in(substeps, "rk4 substeps", 1, u32::MAX.into())? as u32;
-    let run = RunConfig {
-        speed_kmh,
-        duration_s: duration,
-        dt_s: dt,
-        solver: SolverConfig {
-            kind,
-            rk4_substeps: substeps,
-            rtol,
-            atol,
-        },
-        initial,
-        front_start_m: front_start,
-    };
-    run.validate().py()?;
-    Ok(run)
-}
-
-/// Simulate the bus (every argument explicit; `busdyn.simulate` has the defaults and the
-/// documentation). Releases the GIL.
+/// Simulate the bus with the run settings of the `busdyn.Run` `run` (`busdyn.simulate` has
+/// the defaults and the documentation). Releases the GIL.
 #[pyfunction]
-#[pyo3(signature = (params, road, speed_kmh, duration, dt, solver, initial, substeps, rtol, atol, front_start, nonlinear = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (params, road, run, nonlinear = None))]
 pub fn simulate(
     py: Python<'_>,
     params: Option<&Bound<'_, PyAny>>,
     road: Option<&Bound<'_, PyRoad>>,
-    speed_kmh: f64,
-    duration: f64,
-    dt: f64,
-    solver: &str,
-    initial: &str,
-    substeps: &Bound<'_, PyAny>,
-    rtol: f64,
-    atol: f64,
-    front_start: Option<f64>,
+    run: &Bound<'_, PyAny>,
     nonlinear: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PySimulation> {
     let p = PyParams::from_arg(params)?;
     let nl = crate::nonlinear::nonlinear_from_arg(nonlinear)?;
     let road = PyRoad::from_arg(road);
-    let run = run_config(
-        speed_kmh,
-        duration,
-        dt,
-        solver,
-        initial,
-        substeps,
-        rtol,
-        atol,
-        front_start,
-    )?;
+    let run = crate::run::run_of(run)?;
     let road_description = road.describe();
     let run = crate::convert::detach(py, move || {
         integrate(

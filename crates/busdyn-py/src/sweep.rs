@@ -16,7 +16,6 @@ use pyo3::types::{PyDict, PyList, PyString};
 use crate::convert::{CoreResult, int_in, interruptible, invalid, repr_of};
 use crate::params::PyParams;
 use crate::road::PyRoad;
-use crate::simulate::run_config;
 
 /// One axis from `name` and its values: a string in the CLI's VALUES syntax (`"-50:50:5"`,
 /// `"abs:3e5,4e5"`, `"A,B"`), or a sequence of numbers (read as the axis usually reads them:
@@ -129,24 +128,16 @@ pub(crate) fn axes_from(
 /// `_ci95_lo`, `_ci95_hi`); `cases`: `(start, stop)`, only the grid points `start..stop` (the
 /// chunks of a distributed sweep), with the whole sweep's case numbers.
 #[pyfunction]
-#[pyo3(signature = (vary, params, road, speed_kmh, duration, dt, solver, initial, steps, threads, substeps, rtol, atol, front_start, nonlinear=None, replicates=None, cases=None))]
+#[pyo3(signature = (vary, params, road, run, steps, threads, nonlinear=None, replicates=None, cases=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
     vary: Option<&Bound<'py, PyAny>>,
     params: Option<&Bound<'py, PyAny>>,
     road: Option<&Bound<'py, PyRoad>>,
-    speed_kmh: f64,
-    duration: f64,
-    dt: f64,
-    solver: &str,
-    initial: &str,
+    run: &Bound<'py, PyAny>,
     steps: Option<&Bound<'py, PyAny>>,
     threads: Option<&Bound<'py, PyAny>>,
-    substeps: &Bound<'py, PyAny>,
-    rtol: f64,
-    atol: f64,
-    front_start: Option<f64>,
     nonlinear: Option<&Bound<'py, PyAny>>,
     replicates: Option<&Bound<'py, PyAny>>,
     cases: Option<(i64, i64)>,
@@ -162,17 +153,7 @@ pub fn sweep<'py>(
             nonlinear: nl,
         },
         road: PyRoad::sweep_source(road),
-        run: run_config(
-            speed_kmh,
-            duration,
-            dt,
-            solver,
-            initial,
-            substeps,
-            rtol,
-            atol,
-            front_start,
-        )?,
+        run: crate::run::run_of(run)?,
         axes: axes_from(vary, steps)?,
     };
     let cancel = AtomicBool::new(false);

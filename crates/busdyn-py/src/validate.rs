@@ -12,7 +12,6 @@ use crate::convert::{CoreResult, array1, invalid, repr_of, vec_f64};
 use crate::metrics::to_py;
 use crate::params::PyParams;
 use crate::road::PyRoad;
-use crate::simulate::run_config;
 
 /// The keys a record may have.
 const KEYS: [&str; 6] = ["quantity", "file", "column", "values", "fs", "source"];
@@ -111,25 +110,16 @@ fn record(i: usize, obj: &Bound<'_, PyAny>) -> PyResult<MeasuredRecord> {
     }
 }
 
-/// Compare measured records with a simulation (every argument explicit; `busdyn.validate` has
-/// the defaults and the documentation). Releases the GIL.
+/// Compare measured records with a simulation with the settings of the `busdyn.Run` `run`
+/// (`busdyn.validate` has the defaults and the documentation). Releases the GIL.
 #[pyfunction]
-#[pyo3(signature = (records, params, road, speed_kmh, duration, dt, solver, initial, substeps, rtol, atol, front_start))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (records, params, road, run))]
 pub fn validate<'py>(
     py: Python<'py>,
     records: &Bound<'py, PyAny>,
     params: Option<&Bound<'py, PyAny>>,
     road: Option<&Bound<'py, PyRoad>>,
-    speed_kmh: f64,
-    duration: f64,
-    dt: f64,
-    solver: &str,
-    initial: &str,
-    substeps: &Bound<'py, PyAny>,
-    rtol: f64,
-    atol: f64,
-    front_start: Option<f64>,
+    run: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
     if records.is_instance_of::<PyDict>() || records.is_instance_of::<pyo3::types::PyString>() {
         return Err(invalid(
@@ -145,17 +135,7 @@ pub fn validate<'py>(
         .collect::<PyResult<Vec<_>>>()?;
     let p = PyParams::from_arg(params)?;
     let road = PyRoad::from_arg(road);
-    let run = run_config(
-        speed_kmh,
-        duration,
-        dt,
-        solver,
-        initial,
-        substeps,
-        rtol,
-        atol,
-        front_start,
-    )?;
+    let run = crate::run::run_of(run)?;
     let report = crate::convert::detach(py, move || {
         let sim = core_simulate(&p.into(), &road.profile, &run)?;
         ValidationReport::of(&road.describe(), &sim, &recs)
