@@ -7,17 +7,15 @@
 use std::path::PathBuf;
 
 use busdyn_core::recommend::{RecommendConfig, RecommendRule, Recommendation, recommend};
-use busdyn_core::sweep::{
-    Sweep, SweepControl, SweepMethod, SweepSpec, resolve_threads, run_spectral_sweep,
-};
-use busdyn_core::{BusdynError, Result, defaults};
+use busdyn_core::sweep::{Sweep, SweepControl, SweepMethod, SweepSpec, run_spectral_sweep};
+use busdyn_core::{BusdynError, Result};
 use busdyn_plot::{Axis as PlotAxis, Scatter};
 use clap::Args;
 use serde::Serialize;
 
-use crate::args::{ParamsArgs, RoadArgs, RunArgs};
+use crate::args::{GridArgs, ParamsArgs, RoadArgs, RunArgs};
 use crate::out::Out;
-use crate::parse::{Choice, Float, Int};
+use crate::parse::{Choice, Float};
 
 /// `busdyn recommend`.
 #[derive(Args, Debug)]
@@ -32,13 +30,8 @@ pub struct RecommendArgs {
     /// road's ISO 8608 spectrum (a_w, DLC; no CF), much faster.
     #[arg(long, default_value_t = SweepMethod::default(), value_parser = Choice::<SweepMethod>::new(&SweepMethod::NAMES))]
     pub method: SweepMethod,
-    /// Grid points per axis of the paper's stiffness x damping grid, -50 % to +50 %.
-    #[arg(long, value_name = "N", default_value_t = defaults::SWEEP_STEPS, conflicts_with = "vary",
-          value_parser = Int::<usize>::new(2, busdyn_core::sweep::MAX_PAPER_STEPS as i128))]
-    pub steps: usize,
-    /// A grid axis NAME=VALUES as in `busdyn sweep` (repeatable; replaces the paper's grid).
-    #[arg(long, value_name = "NAME=VALUES")]
-    pub vary: Vec<String>,
+    #[command(flatten)]
+    pub grid: GridArgs,
     /// The rule's tolerance: designs whose DLC on each axle is within this many per cent of
     /// that axle's lowest DLC qualify.
     #[arg(long, value_name = "PCT", default_value_t = RecommendRule::default().dlc_tolerance_pct, value_parser = Float)]
@@ -49,9 +42,6 @@ pub struct RecommendArgs {
     /// Add r.m.s. suspension travel to the objectives (spectral method).
     #[arg(long)]
     pub travel: bool,
-    /// Worker threads (default: all cores).
-    #[arg(long, short = 'j', value_name = "N", value_parser = Int::<i128>::new(1, busdyn_core::defaults::MAX_THREADS as i128))]
-    pub threads: Option<i128>,
     /// Write the recommendation (every design, the front, the choice, the summary) as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub json: Option<PathBuf>,
@@ -90,9 +80,9 @@ pub fn run(a: &RecommendArgs, out: &mut Out) -> Result<()> {
             "--method spectral (the time-domain sweep reports no suspension travel)",
         ));
     }
-    let threads = resolve_threads(a.threads)?;
+    let threads = a.grid.threads()?;
     let road = a.road.build()?;
-    let axes = busdyn_core::sweep::axes_or_paper(&a.vary, a.steps)?;
+    let axes = a.grid.axes()?;
     let spec = SweepSpec {
         vehicle: a.params.load()?.into(),
         road: road.sweep_source(),

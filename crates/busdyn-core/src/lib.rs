@@ -54,10 +54,15 @@ pub mod solver;
 pub mod sweep;
 pub mod vehicle;
 
+// What a user needs, at the root: the way in for a run and for a sweep, their settings and
+// results, and the error type; the modules hold the rest.
 pub use error::{BusdynError, Result};
+pub use metrics::{AxleLoadMetrics, ComfortMetrics, SignalStats};
 pub use nonlinear::Nonlinear;
 pub use params::BusParams;
 pub use road::Profile;
 pub use run::{InitialState, Integrated, Response, RunConfig, Simulation, integrate, simulate};
+pub use run_metrics::RunMetrics;
 pub use solver::{SolverConfig, SolverKind};
+pub use sweep::{Axis, CaseResult, RoadSource, Sweep, SweepControl, SweepResult, SweepSpec};
 pub use vehicle::Vehicle;
