@@ -3,12 +3,12 @@
 //! vehicle printed three identical linear rows, 5 being outside [0, 1]).
 
 use busdyn_core::Nonlinear;
-use busdyn_core::sweep::{Axis, RoadSource, SweepSpec, run_nonlinear_sweep};
-use busdyn_core::{BusParams, RunConfig};
+use busdyn_core::sweep::{Axis, RoadSource, Sweep, SweepSpec};
+use busdyn_core::{BusParams, RunConfig, Vehicle};
 
 fn spec(axes: &[&str]) -> SweepSpec {
     SweepSpec {
-        params: BusParams::ik301(),
+        vehicle: Vehicle::linear(BusParams::ik301()),
         road: RoadSource::default_road(),
         run: RunConfig {
             duration_s: 1.0,
@@ -20,7 +20,11 @@ fn spec(axes: &[&str]) -> SweepSpec {
 
 /// The sweep's error (it must fail before running any case).
 fn refused(axes: &[&str], base: &Nonlinear, parts: &[&str]) {
-    let e = run_nonlinear_sweep(&spec(axes), base, 1, Default::default())
+    let mut s = spec(axes);
+    s.vehicle.nonlinear = base.clone();
+    let e = Sweep::new(&s)
+        .threads(1)
+        .run()
         .map(|r| r.cases.len())
         .unwrap_err()
         .to_string();
@@ -33,7 +37,7 @@ fn refused(axes: &[&str], base: &Nonlinear, parts: &[&str]) {
 fn accepted(axes: &[&str], base: &Nonlinear) {
     let s = spec(axes);
     for a in &s.axes {
-        a.check_against(&s.params, base, &s.axes)
+        a.check_against(&s.vehicle.params, base, &s.axes)
             .unwrap_or_else(|e| panic!("{axes:?}: {e}"));
     }
 }
@@ -199,9 +203,12 @@ fn relative_changes_of_unset_or_zero_settings_are_refused() {
     accepted(&["rebound_ratio=pct:-50,0,50"], &asym);
     // Per cent of zero damping is zero whatever the per cent.
     let mut s = spec(&["damping=-50,0,50"]);
-    s.params.b_fa = 0.0;
-    s.params.b_ra = 0.0;
-    let e = run_nonlinear_sweep(&s, &linear, 1, Default::default())
+    s.vehicle.params.b_fa = 0.0;
+    s.vehicle.params.b_ra = 0.0;
+    s.vehicle.nonlinear = linear.clone();
+    let e = Sweep::new(&s)
+        .threads(1)
+        .run()
         .map(|r| r.cases.len())
         .unwrap_err()
         .to_string();
