@@ -102,7 +102,7 @@ impl RoadReference {
 }
 
 /// Least-squares line `a + b·i` through `y` at i = 0, 1, …: (a, b).
-fn line_fit(y: impl ExactSizeIterator<Item = f64> + Clone) -> (f64, f64) {
+pub(crate) fn line_fit(y: impl ExactSizeIterator<Item = f64> + Clone) -> (f64, f64) {
     let n = y.len() as f64;
     if n < 2.0 {
         return (y.clone().next().unwrap_or(0.0), 0.0);

@@ -26,7 +26,8 @@
 //!    parts.
 //! 6. `excitation`, `block`, `solver`, `energy`, `run`: one run in the time domain.
 //! 7. `vehicle`: a bus with its nonlinear settings, loaded from one file.
-//! 8. `run_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs and of the model.
+//! 8. `run_metrics`, `parts_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs
+//!    and of the model (`parts_metrics`: of runs of vehicles from parts).
 //! 9. `sweep`: grids of runs.
 //! 10. `assess`: road damage, roughness, fuel and CO2 from sweeps of cases.
 
@@ -47,6 +48,7 @@ pub mod nonlinear;
 pub mod paper;
 pub mod params;
 pub mod parts;
+pub mod parts_metrics;
 pub mod recommend;
 pub mod record_comparison;
 pub mod road;

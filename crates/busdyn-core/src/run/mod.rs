@@ -2,6 +2,7 @@
 //! and initial state; [`simulate`] returns every time history the CLI writes and Python exposes.
 
 mod nonlinear_summary;
+mod parts_run;
 
 use std::str::FromStr;
 
@@ -22,6 +23,7 @@ use crate::road::Profile;
 use crate::solver::{SolverConfig, SolverStats};
 
 pub use nonlinear_summary::{AxleDamperSummary, NonlinearSummary};
+pub use parts_run::{PartsColumn, PartsResponse, PartsSimulation, simulate_parts};
 
 /// Initial state of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

@@ -23,6 +23,7 @@ mod nonlinear_params;
 mod params;
 mod parts;
 mod parts_refusals;
+mod parts_run;
 mod recommend;
 mod record_comparison;
 mod road;
