@@ -25,7 +25,8 @@
 //!    motion, the eigen-decomposition of its state matrix (faer), any in-plane vehicle from a
 //!    list of parts, and a vehicle: the bus with its nonlinear settings, loaded from one file.
 //! 6. `excitation`, `block`, `solver`, `energy`, `run`: one run in the time domain.
-//! 7. `run_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs and of the model.
+//! 7. `run_metrics`, `parts_metrics`, `record_comparison`, `freq`, `recommend`: analyses of runs
+//!    and of the model (`parts_metrics`: of runs of vehicles from parts).
 //! 8. `sweep`: grids of runs.
 //! 9. `assess`: road damage, roughness, fuel and CO2 from sweeps of cases.
 
@@ -46,6 +47,7 @@ pub mod nonlinear;
 pub mod paper;
 pub mod params;
 pub mod parts;
+pub mod parts_metrics;
 pub mod recommend;
 pub mod record_comparison;
 pub mod road;
