@@ -1,9 +1,10 @@
-//! Road profiles (see docs/roads.md): elevation against distance, from CSV and ERD files or
+//! Road profiles (see docs/roads.md): elevation against distance, from CSV, ERD and OpenCRG files or
 //! ISO 8608 synthesis (one or two tracks), with features (bumps) and wavelength filters, and
 //! their analysis: IRI, displacement PSD and ISO 8608 class.
 
 mod butterworth;
 mod coherence;
+mod crg;
 mod default_road;
 mod erd;
 mod features;
@@ -22,6 +23,10 @@ mod units;
 
 pub use butterworth::MAX_BUTTERWORTH_ORDER;
 pub use coherence::{DEFAULT_BUS_TRACK_WIDTH_M, isotropic_coherence};
+pub use crg::{
+    CrgFormat, CrgSurface, is_crg, profile_from_crg_bytes, profile_to_crg, read_crg,
+    read_road_file, write_crg,
+};
 pub use default_road::{
     DEFAULT_ROAD_CSV, DEFAULT_ROAD_LABEL, DEFAULT_ROAD_SOURCE, default_road, generate_default_road,
 };

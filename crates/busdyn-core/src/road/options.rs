@@ -175,7 +175,8 @@ pub struct RoadOptions {
     /// Wheel tracks of a synthetic road: 1, or 2 correlated tracks whose average drives the
     /// model (docs/roads.md, Two tracks).
     pub tracks: Option<u8>,
-    /// Distance between the two tracks of a synthetic two-track road, m.
+    /// Distance between the two tracks of a synthetic two-track road, or between the wheel
+    /// tracks sampled from an OpenCRG surface file, m.
     pub track_width_m: Option<f64>,
     /// Lowest spatial frequency of a synthetic road, cycles/m.
     pub n_min_cycles_m: Option<f64>,
@@ -228,7 +229,11 @@ impl RoadOptions {
             ("n_min", self.n_min_cycles_m.is_some()),
             ("n_max", self.n_max_cycles_m.is_some()),
             ("tracks", self.tracks.is_some()),
-            ("track width", self.track_width_m.is_some()),
+            // With a file the width places an OpenCRG surface's wheel tracks.
+            (
+                "track width",
+                self.track_width_m.is_some() && self.file.is_none(),
+            ),
         ];
         if let Some((name, _)) = shaping.iter().find(|(_, given)| *given && !synthetic) {
             return Err(BusdynError::invalid(
@@ -244,7 +249,7 @@ impl RoadOptions {
                 "1 (one track) or 2 (correlated left and right tracks)",
             ));
         }
-        if self.track_width_m.is_some() && self.tracks != Some(2) {
+        if self.track_width_m.is_some() && self.file.is_none() && self.tracks != Some(2) {
             return Err(BusdynError::invalid(
                 "road option track width",
                 "given",
@@ -321,7 +326,7 @@ impl RoadOptions {
             return Ok(Road::default_road());
         }
         let mut road = match (&self.file, self.roughness()?) {
-            (Some(path), _) => Road::fixed(Profile::from_path(path)?),
+            (Some(path), _) => Road::fixed(super::crg::read_road_file(path, self.track_width_m)?),
             (None, Some(r)) => Road::iso8608(self.iso8608(r), class_of(r))?,
             (None, None) => Road::default_road(),
         };

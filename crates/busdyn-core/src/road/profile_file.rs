@@ -1,5 +1,6 @@
 //! Reading a road profile from a file or text in whichever format it holds: the format is
-//! chosen by content (an `ERDFILEV` first line means ERD, anything else is read as CSV); the
+//! chosen by content (an `ERDFILEV` first line means ERD, a `$` opening an IPLOS header means
+//! OpenCRG, anything else is read as CSV); the
 //! `.erd` extension only sharpens the message when the content is not ERD.
 
 use std::io::{BufRead, BufReader, Read};
@@ -23,6 +24,8 @@ pub enum ProfileFormat {
     Csv,
     /// UMTRI ERD text.
     Erd,
+    /// OpenCRG surface (any of its four data formats; written as KRBI).
+    Crg,
 }
 
 /// The format of profile text whose beginning is `head` (a UTF-8 BOM and leading whitespace
@@ -34,6 +37,9 @@ fn detect(head: &[u8], source: &str, ext_erd: bool) -> Result<ProfileFormat> {
         .position(|b| !b.is_ascii_whitespace())
         .unwrap_or(head.len());
     let head = &head[start..];
+    if super::crg::is_crg(head) {
+        return Ok(ProfileFormat::Crg);
+    }
     if head.starts_with(b"ERDFILEV") {
         return Ok(ProfileFormat::Erd);
     }
@@ -80,6 +86,7 @@ impl Profile {
         let p = match detect(head, &source, is_erd_name(path))? {
             ProfileFormat::Erd => read_erd(reader, &source)?.to_profile(&source)?,
             ProfileFormat::Csv => profile_from_csv_reader(reader, &source)?,
+            ProfileFormat::Crg => super::crg::read_crg(reader, &source, None)?,
         };
         Ok(p.with_unit_check())
     }
@@ -96,6 +103,9 @@ impl Profile {
         let p = match detect(text.as_bytes(), source, false)? {
             ProfileFormat::Erd => profile_from_erd_str(text, source)?,
             ProfileFormat::Csv => profile_from_csv_str(text, source)?,
+            ProfileFormat::Crg => {
+                super::crg::profile_from_crg_bytes(text.as_bytes(), source, None)?
+            }
         };
         Ok(p.with_unit_check())
     }
@@ -112,14 +122,20 @@ impl ProfileFormat {
         match self {
             Self::Csv => "CSV",
             Self::Erd => "ERD",
+            Self::Crg => "OpenCRG KRBI",
         }
     }
 
-    /// The format a profile is written in to `path`: ERD for a name ending in `.erd` (any
-    /// case), CSV for anything else.
+    /// The format a profile is written in to `path`: ERD for a name ending in `.erd`, OpenCRG
+    /// for `.crg` (any case), CSV for anything else.
     pub fn for_output(path: &Path) -> Self {
         if is_erd_name(path) {
             Self::Erd
+        } else if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("crg"))
+        {
+            Self::Crg
         } else {
             Self::Csv
         }
@@ -131,14 +147,23 @@ impl ProfileFormat {
         match self {
             Self::Csv => Ok(super::profile_csv::profile_to_csv_string(p, comment)),
             Self::Erd => super::erd::profile_to_erd_string(p, comment),
+            Self::Crg => Err(BusdynError::invalid(
+                "text output format",
+                "OpenCRG",
+                "CSV or ERD (OpenCRG KRBI is binary: write it to a .crg file)",
+            )),
         }
     }
 }
 
-/// Write `p` to `path` as ERD or CSV by the file name ([`ProfileFormat::for_output`]), safely
+/// Write `p` to `path` as ERD, OpenCRG or CSV by the file name ([`ProfileFormat::for_output`]), safely
 /// ([`crate::io::write_bytes`]); returns the format written.
 pub fn write_profile(path: &Path, p: &Profile, comment: &str) -> Result<ProfileFormat> {
     let format = ProfileFormat::for_output(path);
+    if format == ProfileFormat::Crg {
+        super::crg::write_crg(path, p, comment, None)?;
+        return Ok(format);
+    }
     let text = format.to_text(p, comment)?;
     crate::io::write_bytes(path, text.as_bytes())?;
     Ok(format)
@@ -153,5 +178,6 @@ pub fn profile_from_reader<R: Read>(reader: R, source: &str) -> Result<Profile> 
     match detect(head, source, false)? {
         ProfileFormat::Erd => read_erd(reader, source)?.to_profile(source),
         ProfileFormat::Csv => profile_from_csv_reader(reader, source),
+        ProfileFormat::Crg => super::crg::read_crg(reader, source, None),
     }
 }

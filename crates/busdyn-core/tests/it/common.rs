@@ -53,3 +53,20 @@ pub fn pothole_run(solver: busdyn_core::SolverConfig) -> RunConfig {
 pub fn example_vehicle() -> Vehicle {
     Vehicle::from_toml_str(IK301_NONLINEAR_TOML, "data/ik301_nonlinear.toml").unwrap()
 }
+
+/// The WTP-46 test profile: a 20 mm triangular bump from 1 to 5 m, dx = 0.25 m, 0–30 m (m).
+pub fn wtp46_bump() -> Vec<f64> {
+    (0..=120)
+        .map(|i| {
+            let x = i as f64 * 0.25;
+            let mm = if (1.0..=3.0).contains(&x) {
+                10.0 * (x - 1.0)
+            } else if (3.0..=5.0).contains(&x) {
+                10.0 * (5.0 - x)
+            } else {
+                0.0
+            };
+            mm / 1000.0
+        })
+        .collect()
+}

@@ -2,6 +2,7 @@
 
 mod assess;
 mod common;
+mod crg;
 mod energy;
 mod freq_fit;
 mod freq_frf;

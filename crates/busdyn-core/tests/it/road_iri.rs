@@ -129,22 +129,7 @@ fn prefilter_base_follows_the_astm_rule() {
     }
 }
 
-/// The WTP-46 test profile: a 20 mm triangular bump from 1 to 5 m, dx = 0.25 m, 0–30 m (m).
-fn wtp46_bump() -> Vec<f64> {
-    (0..=120)
-        .map(|i| {
-            let x = i as f64 * 0.25;
-            let mm = if (1.0..=3.0).contains(&x) {
-                10.0 * (x - 1.0)
-            } else if (3.0..=5.0).contains(&x) {
-                10.0 * (5.0 - x)
-            } else {
-                0.0
-            };
-            mm / 1000.0
-        })
-        .collect()
-}
+use crate::common::wtp46_bump;
 
 #[test]
 fn wtp46_triangular_bump_running_iri() {
