@@ -159,7 +159,7 @@ pub struct RoadArgs {
     pub spacing: Option<f64>,
     #[arg(long, value_name = "N", value_parser = Int::<u8>::new(i128::from(u8::MIN), i128::from(u8::MAX)), help = with_default("Wheel tracks of the synthetic road: 1, or 2 correlated left and right tracks whose average drives the model", defaults::ROAD_TRACKS))]
     pub tracks: Option<u8>,
-    #[arg(long, value_name = "M", value_parser = Float, help = with_default("Distance between the two tracks, m (with --tracks 2)", defaults::TRACK_WIDTH_M))]
+    #[arg(long, value_name = "M", value_parser = Float, help = with_default("Distance between the two tracks, m (with --tracks 2, or the wheel tracks on an OpenCRG surface)", defaults::TRACK_WIDTH_M))]
     pub track_width: Option<f64>,
     /// Add a cosine bump of this height, m (negative: a pothole).
     #[arg(long, value_name = "M", value_parser = Float)]

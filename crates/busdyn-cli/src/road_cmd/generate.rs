@@ -1,4 +1,4 @@
-//! `busdyn road generate`: build a road and write it as CSV or ERD.
+//! `busdyn road generate`: build a road and write it as CSV, ERD or OpenCRG.
 
 use std::path::PathBuf;
 
@@ -17,7 +17,8 @@ pub struct GenerateArgs {
     /// Regenerate the default road from its specification (what data/default_road.csv holds).
     #[arg(long, conflicts_with_all = ["road", "class", "gd_n0"])]
     pub regenerate_default: bool,
-    /// Output file: ERD if it ends in .erd, else CSV; default: CSV on standard output.
+    /// Output file: ERD if it ends in .erd, OpenCRG KRBI if .crg, else CSV; default: CSV on
+    /// standard output.
     #[arg(long, short, value_name = "FILE")]
     pub out: Option<PathBuf>,
 }
@@ -44,7 +45,13 @@ pub fn run(a: &GenerateArgs, out: &mut Out) -> Result<()> {
     let comment = format!("busdyn road generate: {label}");
     match &a.out {
         Some(path) => {
-            let format = busdyn_core::road::write_profile(path, &p, &comment)?;
+            let format = if ProfileFormat::for_output(path) == ProfileFormat::Crg {
+                // The synthetic road's track width also places the CRG's two long sections.
+                road::write_crg(path, &p, &comment, a.road.track_width)?;
+                ProfileFormat::Crg
+            } else {
+                road::write_profile(path, &p, &comment)?
+            };
             writeln!(
                 out,
                 "wrote {} points ({} track{}, {:.2} m) as {} to {}",

@@ -15,7 +15,7 @@ use crate::parse::Float;
 /// `busdyn road info`.
 #[derive(Args, Debug)]
 pub struct InfoArgs {
-    /// Profile file, CSV or ERD (told apart by content); default: the road the options below
+    /// Profile file, CSV, ERD or OpenCRG (told apart by content); default: the road the options below
     /// describe (the default road without any).
     #[arg(value_name = "FILE", conflicts_with_all = ["road", "class", "gd_n0"])]
     pub file: Option<PathBuf>,

@@ -864,3 +864,47 @@ fn a_measured_profile_on_an_absolute_datum_gives_the_figures_of_its_roughness() 
     }
     assert_eq!(m["warnings"], reference["warnings"]);
 }
+
+#[test]
+fn opencrg_roads_are_written_read_and_driven() {
+    let d = tempfile::tempdir().unwrap();
+    let crg = d.path().join("r.crg");
+    let csv = d.path().join("r.csv");
+    let c = crg.to_str().unwrap();
+    let road = [
+        "--class",
+        "B",
+        "--length",
+        "100",
+        "--spacing",
+        "0.1",
+        "--tracks",
+        "2",
+    ];
+    let out = ok(&[&["road", "generate", "--out", c][..], &road].concat());
+    assert!(out.contains("as OpenCRG KRBI"), "{out}");
+    ok(&[
+        &["road", "generate", "--out", csv.to_str().unwrap()][..],
+        &road,
+    ]
+    .concat());
+    // The CRG's tracks are the CSV's to float32 rounding: the same IRI to 3 decimals.
+    let info = ok(&["road", "info", c]);
+    assert!(info.contains("OpenCRG KRBI, tracks at v = ±1 m"), "{info}");
+    let iri = |s: &str| {
+        s.lines()
+            .find(|l| l.starts_with("IRI"))
+            .unwrap()
+            .to_string()
+    };
+    let from_csv = ok(&["road", "info", csv.to_str().unwrap()]);
+    assert_eq!(iri(&info), iri(&from_csv));
+    ok(&["simulate", "--road", c, "--speed", "40", "--duration", "2"]);
+    let o = busdyn(&["road", "info", c, "--track-width", "3"]);
+    assert_ne!(o.status.code(), Some(0));
+    assert!(
+        stderr(&o).contains("outside the surface's long sections"),
+        "{}",
+        stderr(&o)
+    );
+}
