@@ -158,7 +158,7 @@ pub enum Roughness {
 /// field is optional; what is left out takes its value from [`crate::defaults`].
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct RoadOptions {
-    /// A profile file (CSV or text ERD, told apart by content); excludes a synthetic road.
+    /// A profile file (CSV, text ERD or OpenCRG, told apart by content); excludes a synthetic road.
     pub file: Option<PathBuf>,
     /// ISO 8608 class of a synthetic road.
     pub class: Option<RoadClass>,

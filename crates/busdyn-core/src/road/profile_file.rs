@@ -71,7 +71,7 @@ fn is_erd_name(path: &Path) -> bool {
 }
 
 impl Profile {
-    /// Read a profile from a file, CSV or text ERD chosen by content: a regular file or a pipe
+    /// Read a profile from a file, CSV, text ERD or OpenCRG chosen by content: a regular file or a pipe
     /// (`--road <(zcat road.csv.gz)`), never a device or folder, at most
     /// [`MAX_PROFILE_FILE_BYTES`] (a longer stream is an error, not a cut profile), streamed row
     /// by row into the columns. Errors name the file and, for content, the line.
@@ -98,7 +98,7 @@ impl Profile {
         self
     }
 
-    /// Parse profile text (CSV or text ERD, chosen by content); `source` names it in errors.
+    /// Parse profile text (CSV, text ERD or OpenCRG, chosen by content); `source` names it in errors.
     pub fn from_text(text: &str, source: &str) -> Result<Self> {
         let p = match detect(text.as_bytes(), source, false)? {
             ProfileFormat::Erd => profile_from_erd_str(text, source)?,
