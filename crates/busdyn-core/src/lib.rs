@@ -55,7 +55,7 @@ pub mod run;
 pub mod run_metrics;
 pub mod solver;
 pub mod sweep;
-pub mod vehicle;
+mod vehicle;
 
 // What a user needs, at the root: the way in for a run and for a sweep, their settings and
 // results, and the error type; the modules hold the rest.
@@ -68,4 +68,4 @@ pub use run::{InitialState, Integrated, Response, RunConfig, Simulation, integra
 pub use run_metrics::RunMetrics;
 pub use solver::{SolverConfig, SolverKind};
 pub use sweep::{Axis, CaseResult, RoadSource, Sweep, SweepControl, SweepResult, SweepSpec};
-pub use vehicle::Vehicle;
+pub use vehicle::{IK301_NONLINEAR_TOML, Vehicle};

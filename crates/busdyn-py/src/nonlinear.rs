@@ -81,7 +81,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nonlinear_features, m)?)?;
     m.add(
         "IK301_NONLINEAR_TOML",
-        busdyn_core::vehicle::IK301_NONLINEAR_TOML,
+        busdyn_core::IK301_NONLINEAR_TOML,
     )?;
     Ok(())
 }

@@ -2,7 +2,7 @@
 //! an error with file:line, the value and what is allowed, and settings are reachable by name.
 
 use busdyn_core::nonlinear::{Nonlinear, nonlinear_param_names};
-use busdyn_core::vehicle::IK301_NONLINEAR_TOML;
+use busdyn_core::IK301_NONLINEAR_TOML;
 use busdyn_core::{BusParams, Vehicle};
 
 fn err(text: &str) -> String {

@@ -308,7 +308,7 @@ fn sorted(mut v: Vec<Complex<f64>>) -> Vec<Complex<f64>> {
 fn faer_eigenvalues_match_nalgebras_schur_for_every_shipped_vehicle() {
     for (name, _, _) in parts::SHIPPED {
         let (_, a) = assembled(name);
-        let d = busdyn_core::eigen::decompose_dynamic(&a.a).unwrap();
+        let d = busdyn_core::freq::eigen::decompose_dynamic(&a.a).unwrap();
         let (values, vectors) = (d.values, d.vectors);
         let faer = sorted(values.iter().copied().collect());
         let schur = sorted(a.a.complex_eigenvalues().iter().copied().collect());

@@ -8,7 +8,7 @@ use busdyn_core::solver::stability::{
     RK4_REAL_AXIS_LIMIT, check_rk4_step, rk4_amplification, rk4_step_limit,
 };
 use busdyn_core::solver::{Rk4, SolverConfig, SolverKind};
-use busdyn_core::vehicle::IK301_NONLINEAR_TOML;
+use busdyn_core::IK301_NONLINEAR_TOML;
 use busdyn_core::{BusParams, RunConfig, Vehicle, road, simulate};
 use nalgebra::{Complex, SMatrix};
 
