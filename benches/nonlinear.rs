@@ -6,11 +6,11 @@
 
 use std::hint::black_box;
 
+use busdyn_core::IK301_NONLINEAR_TOML;
 use busdyn_core::model::{Model, State};
 use busdyn_core::nonlinear::NonlinearModel;
 use busdyn_core::road::{Bump, Iso8608, RoadClass};
 use busdyn_core::solver::{SolverConfig, SolverKind};
-use busdyn_core::IK301_NONLINEAR_TOML;
 use busdyn_core::{BusParams, RunConfig, Vehicle, road, simulate};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;

@@ -79,9 +79,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(vehicle_from_toml, m)?)?;
     m.add_function(wrap_pyfunction!(nonlinear_names, m)?)?;
     m.add_function(wrap_pyfunction!(nonlinear_features, m)?)?;
-    m.add(
-        "IK301_NONLINEAR_TOML",
-        busdyn_core::IK301_NONLINEAR_TOML,
-    )?;
+    m.add("IK301_NONLINEAR_TOML", busdyn_core::IK301_NONLINEAR_TOML)?;
     Ok(())
 }

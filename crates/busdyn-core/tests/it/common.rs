@@ -21,8 +21,8 @@ impl Rng {
     }
 }
 
-use busdyn_core::road::{Bump, Iso8608, Profile, RoadClass};
 use busdyn_core::IK301_NONLINEAR_TOML;
+use busdyn_core::road::{Bump, Iso8608, Profile, RoadClass};
 use busdyn_core::{RunConfig, Vehicle};
 
 /// The pothole case: an ISO 8608 class D road (seed 7, 0.02 m spacing, 240 m) with a

@@ -1,8 +1,8 @@
 //! The `[nonlinear]` table of a parameter file: the shipped example loads, every bad input gets
 //! an error with file:line, the value and what is allowed, and settings are reachable by name.
 
-use busdyn_core::nonlinear::{Nonlinear, nonlinear_param_names};
 use busdyn_core::IK301_NONLINEAR_TOML;
+use busdyn_core::nonlinear::{Nonlinear, nonlinear_param_names};
 use busdyn_core::{BusParams, Vehicle};
 
 fn err(text: &str) -> String {

@@ -1,6 +1,7 @@
 //! The RK4 stability limit (docs/solvers.md, "RK4 with substeps") and the refusal of figures
 //! that cannot be true.
 
+use busdyn_core::IK301_NONLINEAR_TOML;
 use busdyn_core::model::{Model, State};
 use busdyn_core::run_metrics::{RunExtras, RunMetrics};
 use busdyn_core::solver::DynamicsIntegrator;
@@ -8,7 +9,6 @@ use busdyn_core::solver::stability::{
     RK4_REAL_AXIS_LIMIT, check_rk4_step, rk4_amplification, rk4_step_limit,
 };
 use busdyn_core::solver::{Rk4, SolverConfig, SolverKind};
-use busdyn_core::IK301_NONLINEAR_TOML;
 use busdyn_core::{BusParams, RunConfig, Vehicle, road, simulate};
 use nalgebra::{Complex, SMatrix};
 
