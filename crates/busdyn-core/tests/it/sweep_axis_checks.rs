@@ -22,14 +22,19 @@ fn spec(axes: &[&str]) -> SweepSpec {
 fn refused(axes: &[&str], base: &Nonlinear, parts: &[&str]) {
     let mut s = spec(axes);
     s.vehicle.nonlinear = base.clone();
-    let e = Sweep::new(&s)
+    refused_spec(&s, parts);
+}
+
+/// The error of the sweep `s`, which must name every one of `parts`.
+fn refused_spec(s: &SweepSpec, parts: &[&str]) {
+    let e = Sweep::new(s)
         .threads(1)
         .run()
         .map(|r| r.cases.len())
         .unwrap_err()
         .to_string();
     for p in parts {
-        assert!(e.contains(p), "{axes:?}: `{p}` missing in: {e}");
+        assert!(e.contains(p), "{:?}: `{p}` missing in: {e}", s.axes);
     }
 }
 
@@ -206,16 +211,12 @@ fn relative_changes_of_unset_or_zero_settings_are_refused() {
     s.vehicle.params.b_fa = 0.0;
     s.vehicle.params.b_ra = 0.0;
     s.vehicle.nonlinear = linear.clone();
-    let e = Sweep::new(&s)
-        .threads(1)
-        .run()
-        .map(|r| r.cases.len())
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.contains("sweep axis damping = pct:-50,0,50")
-            && e.contains("every value gives b_fa = 0")
-            && e.contains("abs:"),
-        "{e}"
+    refused_spec(
+        &s,
+        &[
+            "sweep axis damping = pct:-50,0,50",
+            "every value gives b_fa = 0",
+            "abs:",
+        ],
     );
 }
